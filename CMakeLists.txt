@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(cogrec VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(COGREC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(COGREC_BUILD_BENCH "Build build/bin/cogrec_bench" ON)
+
+# Every dependency comes from Debian 12 (scripts/install-deps installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(models)
+add_subdirectory(app)
+
+if(COGREC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(cmake/CogrecTesting.cmake)
+  add_subdirectory(tests)
+endif()
+
+if(COGREC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

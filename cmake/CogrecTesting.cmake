@@ -1,0 +1,15 @@
+# cogrec_add_test(NAME name SOURCES a.cc ... LIBS lib ... [LABELS slow real_data ...])
+# Builds one GoogleTest binary and registers each of its tests with CTest. Tests run from the
+# source tree root so that worlds/ and models/ resolve; COGREC_SHARED_DIR points at ../shared.
+function(cogrec_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${ARG_NAME}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}"
+               ENVIRONMENT "COGREC_SOURCE_DIR=${PROJECT_SOURCE_DIR};COGREC_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+include(GoogleTest)

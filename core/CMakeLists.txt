@@ -1,0 +1,8 @@
+# Shared value types (frame, intrinsics, poses), the robot backend interface and strict YAML reading.
+add_library(cogrec_core
+  camera_intrinsics.cc
+  input_error.cc
+  yaml_reader.cc
+)
+target_include_directories(cogrec_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cogrec_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -1,0 +1,1 @@
+# Model generator: see models/README.md

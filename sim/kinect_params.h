@@ -1,0 +1,60 @@
+#pragma once
+
+#include <string>
+
+namespace cogrec {
+class YamlReader;
+}
+
+namespace cogrec::sim {
+
+// Every constant of the simulated Kinect v1. Defaults follow the device; `kinect:` in a world file
+// overrides any of them (see docs/kinect_model.md).
+struct KinectParams {
+  int width = 640;
+  int height = 480;
+  double frame_rate_hz = 30.0;
+  // Depth (IR) camera and RGB camera focal lengths [px].
+  double depth_focal_px = 580.0;
+  double rgb_focal_px = 525.0;
+  // Working range [m]; near mode is 0.4 to 3.0.
+  bool near_mode = false;
+  double min_range_m = 0.8;
+  double max_range_m = 4.0;
+  double near_min_range_m = 0.4;
+  double near_max_range_m = 3.0;
+  // Projector to IR camera baseline along the depth frame's +x [m].
+  double baseline_m = 0.075;
+  // Disparity quantisation [1/px]: the device reports disparity in 1/8 pixel.
+  double disparity_subpixels = 8.0;
+  // Raw 11-bit disparity: raw = disparity_offset - subpixels * f * b / z.
+  double disparity_offset = 1090.0;
+  // Axial noise sigma_z = a + b (z - c)^2 [m] (Nguyen, Izadi, Lovell 2012), plus the grazing term
+  // g / sqrt(z) * theta^2 / (pi/2 - theta)^2.
+  double axial_noise_a_m = 0.0012;
+  double axial_noise_b = 0.0019;
+  double axial_noise_c_m = 0.4;
+  double axial_noise_grazing = 0.0001;
+  // Lateral noise sigma_L = a + b * theta / (pi/2 - theta) [px], visible at depth edges.
+  double lateral_noise_a_px = 0.8;
+  double lateral_noise_b_px = 0.035;
+  // Angles beyond this from the surface normal give no reading [deg].
+  double max_incidence_deg = 84.0;
+  // RGB sensor: auto-exposure aims at this mean level (0..1) up to max_gain; shot noise grows with
+  // signal, read noise with gain.
+  double rgb_target_level = 0.45;
+  double rgb_max_gain = 4.0;
+  double rgb_shot_noise = 0.012;
+  double rgb_read_noise = 0.004;
+  double rgb_gamma = 2.2;
+  // Turns every sensor effect off: exact depth, no noise, no shadows, no range cut.
+  bool ideal = false;
+
+  double MinRangeM() const { return near_mode ? near_min_range_m : min_range_m; }
+  double MaxRangeM() const { return near_mode ? near_max_range_m : max_range_m; }
+};
+
+// Reads `kinect:` overrides into `params` (keys as the members above); unknown keys are errors.
+void ReadKinectParams(const YamlReader& reader, KinectParams* params);
+
+}  // namespace cogrec::sim

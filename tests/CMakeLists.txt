@@ -1,0 +1,4 @@
+# Tests mirror the source tree: tests/core for core/, tests/sim for sim/, ...
+# Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared).
+add_subdirectory(core)
+add_subdirectory(sim)
