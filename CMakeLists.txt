@@ -31,6 +31,7 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(core)
+add_subdirectory(frame_io)
 add_subdirectory(sim)
 add_subdirectory(models)
 add_subdirectory(app)

@@ -6,10 +6,17 @@ function(cogrec_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # A list-valued ENVIRONMENT does not survive gtest_discover_tests: the paths also reach the code
+  # as compile definitions.
+  target_compile_definitions(${ARG_NAME} PRIVATE COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 COGREC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  set(properties ENVIRONMENT "COGREC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
   gtest_discover_tests(${ARG_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}"
-               ENVIRONMENT "COGREC_SOURCE_DIR=${PROJECT_SOURCE_DIR};COGREC_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
+    PROPERTIES ${properties}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 include(GoogleTest)

@@ -67,9 +67,10 @@ bool YamlReader::Has(const std::string& key) const {
 
 YAML::Node YamlReader::Get(const std::string& key) const {
   known_keys_.insert(key);
-  if (!node_ || !node_.IsMap()) return YAML::Node();
+  if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   YAML::Node value = node_[key];
-  if (value && value.IsNull()) return YAML::Node();
+  // `key: ~` reads as absent; a default-constructed YAML::Node would count as present.
+  if (value && value.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
   return value;
 }
 

@@ -16,14 +16,21 @@ set_target_properties(cogrec_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(cogrec_sim
   catalogue.cc
+  gl/egl_context.cc
+  gl/gl_context.cc
+  gl/osmesa_context.cc
+  kinect_model.cc
   kinect_params.cc
   mesh.cc
   physics_world.cc
+  renderer.cc
   robot_model.cc
+  sim_backend.cc
+  test_bench.cc
   world_config.cc
 )
 target_include_directories(cogrec_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(cogrec_sim
-  PUBLIC cogrec_core
-  PRIVATE cogrec_glad PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
+  PUBLIC cogrec_core cogrec_glad
+  PRIVATE PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
           urdfdom::urdfdom_model ${OpenCV_LIBS})

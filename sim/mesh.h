@@ -8,8 +8,9 @@
 
 namespace cogrec::sim {
 
-// A triangle mesh in its model frame [m] (z up, base at z = 0, centred on the z axis), with one
-// RGB8 texture. Loaded through assimp.
+// A triangle mesh in its model frame [m] (catalogue objects: z up, base at z = 0, centred on the
+// z axis), with one RGB8 texture. `normals` and `uvs` have one entry per position (uv (0, 0) where
+// the file has none). Loaded through assimp.
 struct Mesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;
@@ -28,7 +29,7 @@ struct Mesh {
 // read, has no triangles, or its texture is missing.
 Mesh LoadMesh(const std::string& path);
 
-// Box, cylinder and cuboid meshes for the room's static furniture (untextured).
+// An untextured box centred on the origin in all three axes, for the room's static furniture.
 Mesh MakeBoxMesh(const Eigen::Vector3f& size_m, const Eigen::Vector3f& rgb);
 
 }  // namespace cogrec::sim

@@ -22,7 +22,7 @@ struct SettledObject {
 };
 
 struct SettleReport {
-  int steps = 0;         // simulation steps until every body slept
+  int steps = 0;         // 240 Hz steps until every object came to rest, over all rounds
   int replacements = 0;  // objects re-placed after falling off or interpenetrating
   double max_penetration_m = 0.0;  // deepest contact between objects at the end
 };
@@ -34,8 +34,11 @@ struct SettleReport {
 // same settled poses bit for bit.
 class PhysicsWorld {
  public:
-  // `meshes` maps model names to their meshes. Throws InputError when an object cannot be placed
-  // (its region is off the table, or it keeps falling off after repeated re-placement).
+  // `meshes` maps model names to their meshes. The robot is a cylinder of `robot_radius_m` from
+  // the floor to `robot_height_m` [m]: pass the full height (RobotModel::height_m()) so that the
+  // mast and head count, not just the base. Throws InputError when an object cannot be placed (its
+  // fixed spot or region is off the table, its region has no free spot, a fixed object falls off,
+  // topples or interpenetrates, or an object keeps doing so after repeated re-placement).
   PhysicsWorld(const WorldConfig& world, const Catalogue& catalogue,
                const std::map<std::string, Mesh>& meshes, double robot_radius_m,
                double robot_height_m);
@@ -46,11 +49,13 @@ class PhysicsWorld {
   const std::vector<SettledObject>& objects() const { return objects_; }
   const SettleReport& settle_report() const { return report_; }
 
-  // True when the robot's base cylinder at `pose` touches a wall, a table or an object.
+  // True when the robot's cylinder at `pose` touches a wall, a table or an object (or leaves the
+  // room); the floor does not count.
   bool BaseCollides(const BasePose2d& pose) const;
 
   // Moves the base kinematically from `from` to `goal`: straight line in steps of at most 1 cm,
-  // then turns in place. Stops before the first pose that collides and reports kCollision.
+  // then turns in place. Stops before the first pose that collides and reports kCollision, with
+  // the last free pose and a message naming what it would hit and the base position where.
   MoveResult MoveBase(const BasePose2d& from, const BasePose2d& goal) const;
 
  private:

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace cogrec::app {
+
+// Each subcommand registers its flags on `parent` and returns the action to run when chosen.
+// Actions return the process exit status; bad input is thrown as InputError.
+using Action = std::function<int()>;
+
+Action AddRenderCommand(CLI::App* parent);
+
+}  // namespace cogrec::app

@@ -1,0 +1,43 @@
+// cogrec: the command line of the cognitive recognition test bench and robot software.
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "app/commands.h"
+#include "core/input_error.h"
+#include "sim/gl/gl_context.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "cogrec: visual object search under occlusion, on a simulated Kinect test bench or a real "
+      "robot.\nRun `cogrec SUBCOMMAND --help` for each subcommand's flags."};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Show every subcommand's help");
+  std::map<CLI::App*, cogrec::app::Action> actions;
+  CLI::App* render = app.add_subcommand(
+      "render", "Render one Kinect frame of a world from a robot pose and write it to a directory");
+  actions[render] = cogrec::app::AddRenderCommand(render);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string where = "cogrec";
+    for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", where.c_str(), e.what(), where.c_str());
+    return 2;
+  }
+  try {
+    for (auto* sub : app.get_subcommands()) return actions.at(sub)();
+  } catch (const cogrec::InputError& e) {
+    std::fprintf(stderr, "cogrec: %s\n", e.what());
+    return 1;
+  } catch (const cogrec::sim::GlContextError& e) {
+    std::fprintf(stderr, "cogrec: the GL context could not start: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

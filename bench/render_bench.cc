@@ -1,0 +1,58 @@
+// BM_RenderKinectFrame/<context>: one full Kinect frame of the HomeMate room (RGB, depth with
+// every effect, labels, read back to host memory), frames per second as items per second, with
+// the time per stage as counters: gl_ms (three views drawn and read back), sensor_ms (the Kinect
+// model on the CPU).
+#include <chrono>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+
+#include "sim/test_bench.h"
+#include "sim/world_config.h"
+
+namespace cogrec::sim {
+namespace {
+
+void BM_RenderKinectFrame(benchmark::State& state, GlContextKind context) {
+  std::unique_ptr<TestBench> bench;
+  try {
+    TestBenchOptions options;
+    options.context = context;
+    bench = std::make_unique<TestBench>(
+        LoadWorldConfig(COGREC_SOURCE_DIR "/worlds/homemate_room.yaml"), options);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const RobotConfig& start = bench->world().robot;
+  const BasePose2d base{start.start_x_m, start.start_y_m, start.start_yaw_rad};
+  TestBench::Views views;
+  RigidTransform X_WC, X_WD;
+  double gl_s = 0.0, sensor_s = 0.0;
+  std::uint64_t frame = 0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    bench->RenderViews(base, start.start_pan_rad, start.start_tilt_rad, &views, &X_WC, &X_WD);
+    const auto t1 = Clock::now();
+    SimFrame out = bench->ApplySensor(views, X_WC, X_WD, ++frame);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(out.frame.depth_registered_m.data());
+    gl_s += std::chrono::duration<double>(t1 - t0).count();
+    sensor_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["gl_ms"] = 1e3 * gl_s / state.iterations();
+  state.counters["sensor_ms"] = 1e3 * sensor_s / state.iterations();
+  state.SetLabel(bench->renderer().context_description());
+}
+
+BENCHMARK_CAPTURE(BM_RenderKinectFrame, osmesa, GlContextKind::kOsmesa)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_RenderKinectFrame, egl, GlContextKind::kEgl)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace cogrec::sim

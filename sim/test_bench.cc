@@ -1,0 +1,151 @@
+#include "sim/test_bench.h"
+
+#include "core/input_error.h"
+
+namespace cogrec::sim {
+namespace {
+
+RigidTransform Translation(double x, double y, double z) {
+  RigidTransform X = RigidTransform::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+Eigen::Vector3f ToVector3f(const std::array<double, 3>& rgb) {
+  return Eigen::Vector3d(rgb[0], rgb[1], rgb[2]).cast<float>();
+}
+
+// Floor, walls and tables: static furniture, label 0. Box meshes are centred on their origin.
+void AddFurniture(const WorldConfig& world, Renderer* renderer,
+                  std::vector<RenderInstance>* instances) {
+  const RoomConfig& room = world.room;
+  const double t = room.wall_thickness_m;
+  const double h = room.wall_height_m;
+  const int floor = renderer->AddMesh(MakeBoxMesh(
+      Eigen::Vector3f(room.width_m + 2 * t, room.length_m + 2 * t, 0.02f),
+      ToVector3f(room.floor_rgb)));
+  instances->push_back({floor, Translation(room.width_m / 2, room.length_m / 2, -0.01), 0});
+  const Eigen::Vector3f wall_rgb = ToVector3f(room.wall_rgb);
+  const int wall_x = renderer->AddMesh(
+      MakeBoxMesh(Eigen::Vector3f(room.width_m + 2 * t, t, h), wall_rgb));
+  const int wall_y = renderer->AddMesh(MakeBoxMesh(Eigen::Vector3f(t, room.length_m, h), wall_rgb));
+  instances->push_back({wall_x, Translation(room.width_m / 2, -t / 2, h / 2), 0});
+  instances->push_back({wall_x, Translation(room.width_m / 2, room.length_m + t / 2, h / 2), 0});
+  instances->push_back({wall_y, Translation(-t / 2, room.length_m / 2, h / 2), 0});
+  instances->push_back({wall_y, Translation(room.width_m + t / 2, room.length_m / 2, h / 2), 0});
+
+  for (const TableConfig& table : world.tables) {
+    RigidTransform X_WT = Translation(table.center_m[0], table.center_m[1], 0.0);
+    X_WT.linear() =
+        Eigen::AngleAxisd(table.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const double top_z = table.size_m[2];
+    const Eigen::Vector3f rgb = ToVector3f(table.rgb);
+    const int top = renderer->AddMesh(MakeBoxMesh(
+        Eigen::Vector3f(table.size_m[0], table.size_m[1], table.top_thickness_m), rgb));
+    instances->push_back({top, X_WT * Translation(0, 0, top_z - table.top_thickness_m / 2), 0});
+    const double leg = 0.04;
+    const double leg_height = top_z - table.top_thickness_m;
+    const int leg_mesh =
+        renderer->AddMesh(MakeBoxMesh(Eigen::Vector3f(leg, leg, leg_height), rgb * 0.8f));
+    for (int sx : {-1, 1}) {
+      for (int sy : {-1, 1}) {
+        instances->push_back(
+            {leg_mesh,
+             X_WT * Translation(sx * (table.size_m[0] / 2 - leg), sy * (table.size_m[1] / 2 - leg),
+                                leg_height / 2),
+             0});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
+    : world_(std::move(world)),
+      seed_(options.seed.value_or(world_.seed)),
+      robot_(RobotModel::Load(world_.robot.urdf_path)),
+      kinect_([&] {
+        KinectParams params = world_.kinect;
+        if (options.ideal) params.ideal = *options.ideal;
+        return params;
+      }()) {
+  world_.seed = seed_;
+  const Catalogue catalogue = LoadCatalogue(world_.catalogue_path);
+  std::map<std::string, Mesh> meshes;
+  for (const ObjectConfig& object : world_.objects) {
+    if (meshes.count(object.model) == 0) {
+      meshes.emplace(object.model, LoadMesh(catalogue.Get(object.model, world_.file).mesh_path));
+    }
+  }
+  physics_ = std::make_unique<PhysicsWorld>(world_, catalogue, meshes, robot_.base_radius_m(),
+                                            robot_.base_height_m());
+  renderer_ = std::make_unique<Renderer>(options.context, kinect_.params().width,
+                                         kinect_.params().height);
+  std::vector<RenderInstance> instances;
+  AddFurniture(world_, renderer_.get(), &instances);
+  std::map<std::string, int> mesh_ids;
+  for (const auto& [name, mesh] : meshes) mesh_ids[name] = renderer_->AddMesh(mesh);
+  for (const SettledObject& object : physics_->objects()) {
+    instances.push_back(
+        {mesh_ids.at(object.model), object.X_WO, static_cast<std::uint16_t>(object.label_id)});
+  }
+  renderer_->SetInstances(std::move(instances));
+  renderer_->SetLights(world_.lights, world_.ambient);
+}
+
+TestBench::~TestBench() = default;
+
+void TestBench::RenderViews(const BasePose2d& base, double pan_rad, double tilt_rad,
+                            Views* views, RigidTransform* X_WC, RigidTransform* X_WD) {
+  const RigidTransform X_WB = base.ToTransform();
+  *X_WC = robot_.X_WRgb(X_WB, pan_rad, tilt_rad);
+  *X_WD = robot_.X_WDepth(X_WB, pan_rad, tilt_rad);
+
+  RenderRequest rgb_request;
+  rgb_request.intrinsics = kinect_.rgb_intrinsics();
+  rgb_request.X_WC = *X_WC;
+  renderer_->Render(rgb_request, &views->rgb);
+
+  RenderRequest depth_request;
+  depth_request.intrinsics = kinect_.depth_intrinsics();
+  depth_request.X_WC = *X_WD;
+  depth_request.color = false;
+  depth_request.labels = false;
+  renderer_->Render(depth_request, &views->depth);
+  if (!kinect_.params().ideal) {
+    RenderRequest projector_request = depth_request;
+    projector_request.X_WC = *X_WD * kinect_.X_DP();
+    renderer_->Render(projector_request, &views->projector);
+  }
+}
+
+SimFrame TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
+                                const RigidTransform& X_WD, std::uint64_t noise_seed) const {
+  SimFrame out;
+  RgbdFrame& frame = out.frame;
+  frame.rgb_intrinsics = kinect_.rgb_intrinsics();
+  frame.depth_intrinsics = kinect_.depth_intrinsics();
+  frame.X_WC = X_WC;
+  frame.X_WD = X_WD;
+  std::vector<float> depth_m;
+  kinect_.MakeDepth(views.depth, kinect_.params().ideal ? views.depth : views.projector,
+                    noise_seed, &frame.raw_disparity, &depth_m);
+  kinect_.RegisterDepth(depth_m, X_WC.inverse() * X_WD, &frame.depth_registered_m);
+  kinect_.MakeRgb(views.rgb, noise_seed, &frame.rgb);
+  out.labels = views.rgb.labels;
+  return out;
+}
+
+SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_rad) {
+  Views views;
+  RigidTransform X_WC, X_WD;
+  RenderViews(base, pan_rad, tilt_rad, &views, &X_WC, &X_WD);
+  const std::uint64_t noise_seed = (static_cast<std::uint64_t>(seed_) << 32) ^ frame_count_;
+  SimFrame frame = ApplySensor(views, X_WC, X_WD, noise_seed);
+  frame.frame.timestamp_s = static_cast<double>(frame_count_) / kinect_.params().frame_rate_hz;
+  ++frame_count_;
+  return frame;
+}
+
+}  // namespace cogrec::sim

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/rgbd_frame.h"
+#include "sim/catalogue.h"
+#include "sim/gl/gl_context.h"
+#include "sim/kinect_model.h"
+#include "sim/physics_world.h"
+#include "sim/renderer.h"
+#include "sim/robot_model.h"
+#include "sim/world_config.h"
+
+namespace cogrec::sim {
+
+struct TestBenchOptions {
+  GlContextKind context = GlContextKind::kOsmesa;
+  // Overrides of the world file's seed and of kinect.ideal.
+  std::optional<unsigned> seed;
+  std::optional<bool> ideal;
+};
+
+// One simulated capture: what the robot gets (frame), and the ground-truth instance labels on the
+// RGB grid (0 = no object, k = objects()[k-1]) that only the evaluator and tests may read.
+struct SimFrame {
+  RgbdFrame frame;
+  std::vector<std::uint16_t> labels;
+};
+
+// The headless test bench: the settled Bullet world of a world file, the robot from its URDF and
+// a Kinect v1 rendered offscreen with its sensor effects.
+class TestBench {
+ public:
+  // Loads the catalogue, meshes and URDF, settles the physics and starts the renderer. Throws
+  // InputError on bad files and GlContextError when the GL backend cannot start.
+  TestBench(WorldConfig world, const TestBenchOptions& options);
+  ~TestBench();
+  TestBench(const TestBench&) = delete;
+  TestBench& operator=(const TestBench&) = delete;
+
+  const WorldConfig& world() const { return world_; }
+  const RobotModel& robot() const { return robot_; }
+  const PhysicsWorld& physics() const { return *physics_; }
+  const KinectModel& kinect() const { return kinect_; }
+  const Renderer& renderer() const { return *renderer_; }
+  unsigned seed() const { return seed_; }
+
+  // Renders the Kinect for a base pose and pan/tilt [rad]. Frame k of the bench draws its noise
+  // from (seed, k): the same sequence of captures gives the same frames.
+  SimFrame Capture(const BasePose2d& base, double pan_rad, double tilt_rad);
+
+  // The three ideal views a capture renders, for benchmarks that time the stages apart.
+  struct Views {
+    RenderImages rgb, depth, projector;
+  };
+  void RenderViews(const BasePose2d& base, double pan_rad, double tilt_rad, Views* views,
+                   RigidTransform* X_WC, RigidTransform* X_WD);
+  SimFrame ApplySensor(const Views& views, const RigidTransform& X_WC, const RigidTransform& X_WD,
+                       std::uint64_t noise_seed) const;
+
+ private:
+  WorldConfig world_;
+  unsigned seed_;
+  RobotModel robot_;
+  KinectModel kinect_;
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::unique_ptr<Renderer> renderer_;
+  std::uint64_t frame_count_ = 0;
+};
+
+}  // namespace cogrec::sim
