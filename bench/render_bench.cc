@@ -1,7 +1,7 @@
 // BM_RenderKinectFrame/<context>: one full Kinect frame of the HomeMate room (RGB, depth with
 // every effect, labels, read back to host memory), frames per second as items per second, with
-// the time per stage as counters: gl_ms (three views drawn and read back), sensor_ms (the Kinect
-// model on the CPU).
+// the time per stage as counters: gl_ms (three views drawn and read back; rgb_view_ms,
+// depth_view_ms and projector_view_ms each), sensor_ms (the Kinect model on the CPU).
 #include <chrono>
 #include <memory>
 
@@ -28,22 +28,29 @@ void BM_RenderKinectFrame(benchmark::State& state, GlContextKind context) {
   const BasePose2d base{start.start_x_m, start.start_y_m, start.start_yaw_rad};
   TestBench::Views views;
   RigidTransform X_WC, X_WD;
-  double gl_s = 0.0, sensor_s = 0.0;
+  double gl_s = 0.0, sensor_s = 0.0, rgb_ms = 0.0, depth_ms = 0.0, projector_ms = 0.0;
   std::uint64_t frame = 0;
+  SimFrame out;
   using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
     const auto t0 = Clock::now();
     bench->RenderViews(base, start.start_pan_rad, start.start_tilt_rad, &views, &X_WC, &X_WD);
     const auto t1 = Clock::now();
-    SimFrame out = bench->ApplySensor(views, X_WC, X_WD, ++frame);
+    bench->ApplySensor(views, X_WC, X_WD, ++frame, &out);
     const auto t2 = Clock::now();
     benchmark::DoNotOptimize(out.frame.depth_registered_m.data());
     gl_s += std::chrono::duration<double>(t1 - t0).count();
+    rgb_ms += views.rgb_ms;
+    depth_ms += views.depth_ms;
+    projector_ms += views.projector_ms;
     sensor_s += std::chrono::duration<double>(t2 - t1).count();
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["gl_ms"] = 1e3 * gl_s / state.iterations();
   state.counters["sensor_ms"] = 1e3 * sensor_s / state.iterations();
+  state.counters["rgb_view_ms"] = rgb_ms / state.iterations();
+  state.counters["depth_view_ms"] = depth_ms / state.iterations();
+  state.counters["projector_view_ms"] = projector_ms / state.iterations();
   state.SetLabel(bench->renderer().context_description());
 }
 
@@ -53,6 +60,56 @@ BENCHMARK_CAPTURE(BM_RenderKinectFrame, osmesa, GlContextKind::kOsmesa)
 BENCHMARK_CAPTURE(BM_RenderKinectFrame, egl, GlContextKind::kEgl)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+}  // namespace
+}  // namespace cogrec::sim
+
+namespace cogrec::sim {
+namespace {
+
+// BM_KinectStage/<stage>: the Kinect model's CPU stages alone, on the room's rendered views.
+enum class KinectStage { kDepth, kRegister, kRgb };
+
+void BM_KinectStage(benchmark::State& state, KinectStage stage) {
+  std::unique_ptr<TestBench> bench;
+  try {
+    bench = std::make_unique<TestBench>(
+        LoadWorldConfig(COGREC_SOURCE_DIR "/worlds/homemate_room.yaml"), TestBenchOptions{});
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const RobotConfig& start = bench->world().robot;
+  TestBench::Views views;
+  RigidTransform X_WC, X_WD;
+  bench->RenderViews({start.start_x_m, start.start_y_m, start.start_yaw_rad}, start.start_pan_rad,
+                     start.start_tilt_rad, &views, &X_WC, &X_WD);
+  const KinectModel& kinect = bench->kinect();
+  std::vector<std::uint16_t> raw;
+  std::vector<float> depth, registered;
+  std::vector<std::uint8_t> rgb;
+  kinect.MakeDepth(views.depth, views.projector, 1, &raw, &depth);
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    switch (stage) {
+      case KinectStage::kDepth:
+        kinect.MakeDepth(views.depth, views.projector, ++seed, &raw, &depth);
+        break;
+      case KinectStage::kRegister:
+        kinect.RegisterDepth(depth, X_WC.inverse() * X_WD, &registered);
+        break;
+      case KinectStage::kRgb:
+        kinect.MakeRgb(views.rgb, ++seed, &rgb);
+        break;
+    }
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK_CAPTURE(BM_KinectStage, depth, KinectStage::kDepth)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_KinectStage, register, KinectStage::kRegister)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_KinectStage, rgb, KinectStage::kRgb)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace cogrec::sim

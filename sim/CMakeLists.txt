@@ -32,5 +32,5 @@ add_library(cogrec_sim
 target_include_directories(cogrec_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(cogrec_sim
   PUBLIC cogrec_core cogrec_glad
-  PRIVATE PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
+  PRIVATE Threads::Threads PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
           urdfdom::urdfdom_model ${OpenCV_LIBS})

@@ -7,23 +7,22 @@
 #include <random>
 
 #include "core/input_error.h"
+#include "sim/parallel_rows.h"
 
 namespace cogrec::sim {
 namespace {
 
-constexpr int kGaussianTableBits = 16;
+// 4096 normal samples: the table stays in L1 cache, and one 64-bit hash gives five draws.
+constexpr int kGaussianTableBits = 12;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kHalfPi = 1.5707963267948966;
 
-// Independent random streams drawn per pixel.
-enum Stream : std::uint64_t {
-  kLateralU = 1,
-  kLateralV = 2,
-  kAxial = 3,
-  kRed = 4,
-  kGreen = 5,
-  kBlue = 6
-};
+// Rounding and flooring without libm calls (x86-64 without SSE4.1 has no inline round/floor).
+inline int RoundToInt(float x) { return static_cast<int>(x < 0.0f ? x - 0.5f : x + 0.5f); }
+inline int FloorToInt(float x) {
+  const int i = static_cast<int>(x);
+  return x < i ? i - 1 : i;
+}
 
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
@@ -115,87 +114,112 @@ void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& 
   const std::size_t pixels = static_cast<std::size_t>(W) * H;
   raw_disparity->assign(pixels, RgbdFrame::kNoDisparity);
   depth_m->assign(pixels, kNaN);
+  if (params_.ideal) {
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const float z = depth_view.depth_m[i];
+      if (z > 0.0f) {
+        (*depth_m)[i] = z;
+        (*raw_disparity)[i] = RawDisparityFromDepth(z);
+      }
+    }
+    return;
+  }
 
-  const CameraIntrinsics K = depth_intrinsics();
   const double f = params_.depth_focal_px;
-  const double b = params_.baseline_m;
+  const double fb = f * params_.baseline_m;
+  const double sfb = params_.disparity_subpixels * fb;
   const double min_range = params_.MinRangeM();
   const double max_range = params_.MaxRangeM();
+
+  // Per incidence cosine: whether a reading exists, the lateral sigma and the grazing factor.
+  constexpr int kCosLevels = 1024;
+  std::array<float, kCosLevels> lateral_sigma_px{}, grazing_factor{};
+  std::array<bool, kCosLevels> too_oblique{};
   const double max_theta = params_.max_incidence_deg * M_PI / 180.0;
+  for (int k = 0; k < kCosLevels; ++k) {
+    const double theta = std::acos(k / double(kCosLevels - 1));
+    const double grazing = std::max(kHalfPi - theta, 1e-3);
+    lateral_sigma_px[k] = static_cast<float>(params_.lateral_noise_a_px +
+                                             params_.lateral_noise_b_px * theta / grazing);
+    grazing_factor[k] = static_cast<float>(theta * theta / (grazing * grazing));
+    too_oblique[k] = theta > max_theta;
+  }
+  auto cos_level = [&](float cosine) {
+    return static_cast<int>(std::clamp(cosine, 0.0f, 1.0f) * (kCosLevels - 1) + 0.5f);
+  };
+  // Depth of every raw disparity level, and the range check on it.
+  std::array<float, RgbdFrame::kNoDisparity + 1> level_depth{};
+  for (int raw = 0; raw <= RgbdFrame::kNoDisparity; ++raw) {
+    const double z = DepthFromRawDisparity(static_cast<std::uint16_t>(raw));
+    level_depth[raw] = std::isfinite(z) && z >= min_range && z <= max_range
+                           ? static_cast<float>(z) : kNaN;
+  }
+
+  const float fb_f = static_cast<float>(fb);
+  const float sfb_f = static_cast<float>(sfb);
+  const float inv_sfb = static_cast<float>(1.0 / sfb);
+  const float disparity_offset = static_cast<float>(params_.disparity_offset);
+  const float noise_a = static_cast<float>(params_.axial_noise_a_m);
+  const float noise_b = static_cast<float>(params_.axial_noise_b);
+  const float noise_c = static_cast<float>(params_.axial_noise_c_m);
+  const float noise_g = static_cast<float>(params_.axial_noise_grazing);
   const std::uint64_t table_mask = gaussian_table_.size() - 1;
   const std::uint64_t frame_key = SplitMix64(seed);
-  auto gaussian = [&](Stream stream, std::size_t i) {
-    return gaussian_table_[SplitMix64(frame_key ^ (stream << 56) ^ i) & table_mask];
-  };
+  const float* ideal_z = depth_view.depth_m.data();
+  const float* ideal_cos = depth_view.cos_incidence.data();
+  const float* lit_z = projector_view.depth_m.data();
 
-  for (int v = 0; v < H; ++v) {
+  ParallelRows(H, [&](int row_begin, int row_end) {
+  for (int v = row_begin; v < row_end; ++v) {
     for (int u = 0; u < W; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
-      if (params_.ideal) {
-        const float z = depth_view.depth_m[i];
-        if (z > 0.0f) {
-          (*depth_m)[i] = z;
-          (*raw_disparity)[i] = RawDisparityFromDepth(z);
-        }
-        continue;
-      }
-      // Lateral noise: the reading comes from a jittered neighbour, which frays depth edges.
-      int su = u, sv = v;
-      {
-        const float z0 = depth_view.depth_m[i];
-        const double theta0 =
-            z0 > 0.0f ? std::acos(std::clamp<double>(depth_view.cos_incidence[i], 0.0, 1.0))
-                      : 0.0;
-        const double sigma_px = params_.lateral_noise_a_px +
-                                params_.lateral_noise_b_px * theta0 /
-                                    std::max(kHalfPi - theta0, 1e-3);
-        su = std::clamp(u + static_cast<int>(std::lround(sigma_px * gaussian(kLateralU, i))), 0,
-                        W - 1);
-        sv = std::clamp(v + static_cast<int>(std::lround(sigma_px * gaussian(kLateralV, i))), 0,
-                        H - 1);
-      }
-      const std::size_t j = static_cast<std::size_t>(sv) * W + su;
-      const double z = depth_view.depth_m[j];
-      if (!(z > 0.0)) continue;
-      const double theta = std::acos(std::clamp<double>(depth_view.cos_incidence[j], 0.0, 1.0));
-      if (theta > max_theta) continue;
+      // One hash gives the pixel's three normal draws: lateral u, lateral v, axial.
+      const std::uint64_t hash = SplitMix64(frame_key ^ i);
+      const float g_u = gaussian_table_[hash & table_mask];
+      const float g_v = gaussian_table_[(hash >> kGaussianTableBits) & table_mask];
+      const float g_z = gaussian_table_[(hash >> (2 * kGaussianTableBits)) & table_mask];
 
-      // Projector shadow: the surface point must be lit by the projector, i.e. be the nearest
-      // surface along the projector's ray (a shadow-map test over the 2x2 footprint).
-      const Eigen::Vector3d p_D = K.Unproject(su, sv, z);
-      const Eigen::Vector3d p_P = p_D - Eigen::Vector3d(b, 0.0, 0.0);
-      if (p_P.z() <= 0.0) continue;
-      const double up = f * p_P.x() / p_P.z() + K.cx;
-      const double vp = f * p_P.y() / p_P.z() + K.cy;
-      const int iu = static_cast<int>(std::floor(up));
-      const int iv = static_cast<int>(std::floor(vp));
-      if (iu < 0 || iv < 0 || iu + 1 >= W || iv + 1 >= H) continue;
-      float lit_depth = 0.0f;
-      bool open_sky = false;
-      for (int dv = 0; dv <= 1; ++dv) {
-        for (int du = 0; du <= 1; ++du) {
-          const float zp = projector_view.depth_m[static_cast<std::size_t>(iv + dv) * W + iu + du];
-          if (zp <= 0.0f) open_sky = true;
-          lit_depth = std::max(lit_depth, zp);
-        }
-      }
-      const double bias = 0.005 + 0.01 * p_P.z();
-      if (!open_sky && p_P.z() > lit_depth + bias) continue;
+      // Lateral noise: the reading comes from a jittered neighbour, which frays depth edges.
+      const float sigma_px = ideal_z[i] > 0.0f ? lateral_sigma_px[cos_level(ideal_cos[i])]
+                                               : lateral_sigma_px[kCosLevels - 1];
+      const int su = std::clamp(u + RoundToInt(sigma_px * g_u), 0, W - 1);
+      const int sv = std::clamp(v + RoundToInt(sigma_px * g_v), 0, H - 1);
+      const std::size_t j = static_cast<std::size_t>(sv) * W + su;
+      const float z = ideal_z[j];
+      if (!(z > 0.0f)) continue;
+      const int level = cos_level(ideal_cos[j]);
+      if (too_oblique[level]) continue;
+      const float inv_z = 1.0f / z;
+
+      // Projector shadow: the surface point must be the nearest surface along the projector's
+      // ray. The projector is displaced along x only, so the point lands on the same row,
+      // f b / z px to the left; test the two pixels around it.
+      const float up = su - fb_f * inv_z;
+      const int iu = FloorToInt(up);
+      if (iu < 0 || iu + 1 >= W) continue;
+      const float* lit = lit_z + static_cast<std::size_t>(sv) * W + iu;
+      const bool open_sky = lit[0] <= 0.0f || lit[1] <= 0.0f;
+      if (!open_sky && z > std::max(lit[0], lit[1]) + 0.005f + 0.01f * z) continue;
 
       // Axial noise, then disparity quantisation; the Nguyen sigma already includes the
       // quantisation's share, so only the rest is added before quantising.
-      const double sigma = AxialNoiseM(z, theta);
-      const double step = QuantisationStepM(z);
-      const double sigma_added = std::sqrt(std::max(sigma * sigma - step * step / 12.0, 0.0));
-      const double z_noisy = z + sigma_added * gaussian(kAxial, i);
-      const std::uint16_t raw = RawDisparityFromDepth(z_noisy);
-      if (raw == RgbdFrame::kNoDisparity) continue;
-      const double z_quantised = DepthFromRawDisparity(raw);
-      if (z_quantised < min_range || z_quantised > max_range) continue;
-      (*raw_disparity)[i] = raw;
-      (*depth_m)[i] = static_cast<float>(z_quantised);
+      const float dz = z - noise_c;
+      const float sigma =
+          noise_a + noise_b * dz * dz + noise_g * std::sqrt(inv_z) * grazing_factor[level];
+      const float step = z * z * inv_sfb;
+      const float sigma_added = std::sqrt(std::max(sigma * sigma - step * step * (1.0f / 12.0f), 0.0f));
+      const float z_noisy = z + sigma_added * g_z;
+      if (!(z_noisy > 0.0f)) continue;
+      const float raw_exact = disparity_offset - sfb_f / z_noisy;
+      if (raw_exact < -0.5f || raw_exact >= RgbdFrame::kNoDisparity - 0.5f) continue;
+      const int raw = RoundToInt(raw_exact);
+      const float z_quantised = level_depth[raw];
+      if (std::isnan(z_quantised)) continue;
+      (*raw_disparity)[i] = static_cast<std::uint16_t>(raw);
+      (*depth_m)[i] = z_quantised;
     }
   }
+  });
 }
 
 void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTransform& X_CD,
@@ -205,20 +229,30 @@ void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTr
   const CameraIntrinsics K_depth = depth_intrinsics();
   const CameraIntrinsics K_rgb = rgb_intrinsics();
   registered_m->assign(static_cast<std::size_t>(W) * H, kNaN);
-  const Eigen::Matrix3d R = X_CD.linear();
-  const Eigen::Vector3d t = X_CD.translation();
+  // Rays of the depth camera's columns and rows, and the transform, in float.
+  std::vector<float> ray_x(W), ray_y(H);
+  for (int u = 0; u < W; ++u) ray_x[u] = static_cast<float>((u - K_depth.cx) / K_depth.fx);
+  for (int v = 0; v < H; ++v) ray_y[v] = static_cast<float>((v - K_depth.cy) / K_depth.fy);
+  const Eigen::Matrix3f R = X_CD.linear().cast<float>();
+  const Eigen::Vector3f t = X_CD.translation().cast<float>();
+  const float fx = static_cast<float>(K_rgb.fx), fy = static_cast<float>(K_rgb.fy);
+  const float cx = static_cast<float>(K_rgb.cx), cy = static_cast<float>(K_rgb.cy);
+  float* out = registered_m->data();
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const float z = depth_m[static_cast<std::size_t>(v) * W + u];
       if (!(z > 0.0f)) continue;
-      const Eigen::Vector3d p_C = R * K_depth.Unproject(u, v, z) + t;
-      if (p_C.z() <= 0.0) continue;
-      const int ur = static_cast<int>(std::lround(K_rgb.fx * p_C.x() / p_C.z() + K_rgb.cx));
-      const int vr = static_cast<int>(std::lround(K_rgb.fy * p_C.y() / p_C.z() + K_rgb.cy));
+      const float x = ray_x[u] * z, y = ray_y[v] * z;
+      const float xc = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z + t.x();
+      const float yc = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z + t.y();
+      const float zc = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z + t.z();
+      if (zc <= 0.0f) continue;
+      const int ur = RoundToInt(fx * xc / zc + cx);
+      const int vr = RoundToInt(fy * yc / zc + cy);
       if (ur < 0 || vr < 0 || ur >= W || vr >= H) continue;
-      float& target = (*registered_m)[static_cast<std::size_t>(vr) * W + ur];
-      const float z_rgb = static_cast<float>(p_C.z());
-      if (std::isnan(target) || z_rgb < target) target = z_rgb;
+      // Keep the nearest surface per RGB pixel (NaN compares false: first write wins).
+      float& target = out[static_cast<std::size_t>(vr) * W + ur];
+      if (!(target <= zc)) target = zc;
     }
   }
 }
@@ -228,43 +262,53 @@ void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,
   const std::size_t pixels = static_cast<std::size_t>(params_.width) * params_.height;
   COGREC_CHECK(rgb_view.radiance_rgb.size() == 3 * pixels, "rgb view has no radiance");
   rgb->resize(3 * pixels);
+  const float* radiance = rgb_view.radiance_rgb.data();
 
   // Auto-exposure: scale the mean luminance to the target, limited by the sensor's gain.
   double gain = 1.0;
   if (!params_.ideal) {
     double luminance_sum = 0.0;
     for (std::size_t i = 0; i < pixels; ++i) {
-      const float* p = &rgb_view.radiance_rgb[3 * i];
+      const float* p = radiance + 3 * i;
       luminance_sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
     }
     const double mean = luminance_sum / static_cast<double>(pixels);
     gain = std::clamp(params_.rgb_target_level / std::max(mean, 1e-6), 0.05,
                       params_.rgb_max_gain);
   }
-  // Gamma encoding through a table: 4096 linear levels to 8 bits.
+  // Gamma encoding and the noise sigma, both per linear level (4096 levels of exposed signal).
   constexpr int kLevels = 4096;
   std::array<std::uint8_t, kLevels> encode{};
+  std::array<float, kLevels> sigma{};
+  const double read_sigma = params_.rgb_read_noise * gain;
   for (int k = 0; k < kLevels; ++k) {
-    encode[k] = static_cast<std::uint8_t>(
-        std::lround(255.0 * std::pow(k / double(kLevels - 1), 1.0 / params_.rgb_gamma)));
+    const double signal = k / double(kLevels - 1);
+    encode[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(signal, 1.0 / params_.rgb_gamma)));
+    sigma[k] = params_.ideal ? 0.0f
+                             : static_cast<float>(std::sqrt(params_.rgb_shot_noise *
+                                                                params_.rgb_shot_noise * signal +
+                                                            read_sigma * read_sigma));
   }
+  auto level_of = [](float signal) {
+    return static_cast<int>(std::clamp(signal, 0.0f, 1.0f) * (kLevels - 1) + 0.5f);
+  };
   const std::uint64_t table_mask = gaussian_table_.size() - 1;
   const std::uint64_t frame_key = SplitMix64(seed ^ 0x5247424652414D45ull);
-  const double read_sigma = params_.rgb_read_noise * gain;
-  const double shot_variance = params_.rgb_shot_noise * params_.rgb_shot_noise;
-  for (std::size_t i = 0; i < pixels; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      double signal = rgb_view.radiance_rgb[3 * i + c] * gain;
-      if (!params_.ideal) {
-        const double sigma =
-            std::sqrt(shot_variance * std::max(signal, 0.0) + read_sigma * read_sigma);
-        const std::uint64_t stream = kRed + c;
-        signal += sigma * gaussian_table_[SplitMix64(frame_key ^ (stream << 56) ^ i) & table_mask];
+  const float gain_f = static_cast<float>(gain);
+  std::uint8_t* out = rgb->data();
+  const int W = params_.width;
+  ParallelRows(params_.height, [&](int row_begin, int row_end) {
+    for (std::size_t i = static_cast<std::size_t>(row_begin) * W;
+         i < static_cast<std::size_t>(row_end) * W; ++i) {
+      // One hash gives the pixel's three channel draws.
+      const std::uint64_t hash = SplitMix64(frame_key ^ i);
+      for (int c = 0; c < 3; ++c) {
+        const float signal = radiance[3 * i + c] * gain_f;
+        const float draw = gaussian_table_[(hash >> (c * kGaussianTableBits)) & table_mask];
+        out[3 * i + c] = encode[level_of(signal + sigma[level_of(signal)] * draw)];
       }
-      const int level = static_cast<int>(std::clamp(signal, 0.0, 1.0) * (kLevels - 1) + 0.5);
-      (*rgb)[3 * i + c] = encode[level];
     }
-  }
+  });
 }
 
 }  // namespace cogrec::sim

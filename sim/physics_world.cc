@@ -101,14 +101,6 @@ btTransform PlanarTransform(double x, double y, double z, double yaw) {
   return X;
 }
 
-// A table's frame T: origin at the floor under the top's centre, x and y along its sides.
-std::array<double, 2> InTableFrame(const TableConfig& table, double x_W, double y_W) {
-  const double dx = x_W - table.center_m[0];
-  const double dy = y_W - table.center_m[1];
-  const double c = std::cos(table.yaw_rad);
-  const double s = std::sin(table.yaw_rad);
-  return {c * dx + s * dy, -s * dx + c * dy};
-}
 
 std::array<double, 2> InWorldFrame(const TableConfig& table, double x_T, double y_T) {
   const double c = std::cos(table.yaw_rad);

@@ -1,5 +1,6 @@
 #include "sim/renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <string>
@@ -34,8 +35,10 @@ void main() {
 )";
 
 // Lambertian shading under point lights plus ambient; outputs linear radiance, depth along the
-// optical axis with the incidence cosine, and the instance label.
-constexpr const char* kFragmentShader = R"(#version 330 core
+// optical axis with the incidence cosine, and the instance label. kLightCount is defined when the
+// program is built: a loop of constant length unrolls, where a uniform-bounded one costs llvmpipe
+// as much again as the rest of the shader.
+constexpr const char* kFragmentShader = R"(
 in vec3 p_W;
 in vec3 n_W;
 in vec2 tex_uv;
@@ -43,9 +46,8 @@ in float z_C;
 uniform sampler2D albedo_texture;
 uniform vec3 albedo_tint;
 uniform vec3 camera_W;
-uniform int light_count;
-uniform vec3 light_position_W[8];
-uniform vec3 light_rgb[8];
+uniform vec3 light_position_W[kLightCount + 1];
+uniform vec3 light_rgb[kLightCount + 1];
 uniform float ambient;
 uniform uint label;
 layout(location = 0) out vec4 radiance;
@@ -58,7 +60,7 @@ void main() {
   if (dot(n, to_camera) < 0.0) n = -n;
   vec3 albedo = texture(albedo_texture, tex_uv).rgb * albedo_tint;
   vec3 light = vec3(ambient);
-  for (int i = 0; i < light_count; ++i) {
+  for (int i = 0; i < kLightCount; ++i) {
     vec3 to_light = light_position_W[i] - p_W;
     float distance = length(to_light);
     // Inverse-square falloff normalised to 2 m, so intensity 1 is an ordinarily lit table.
@@ -68,6 +70,19 @@ void main() {
   radiance = vec4(albedo * light, 1.0);
   depth_incidence = vec2(z_C, dot(n, to_camera));
   label_out = label;
+}
+)";
+
+// Depth and incidence only, for the depth camera's and the projector's views.
+constexpr const char* kGeometryFragmentShader = R"(
+in vec3 p_W;
+in vec3 n_W;
+in vec2 tex_uv;
+in float z_C;
+uniform vec3 camera_W;
+layout(location = 1) out vec2 depth_incidence;
+void main() {
+  depth_incidence = vec2(z_C, abs(dot(normalize(n_W), normalize(camera_W - p_W))));
 }
 )";
 
@@ -99,7 +114,8 @@ struct Renderer::Impl {
   std::unique_ptr<GlContext> context;
   int width = 0;
   int height = 0;
-  GLuint program = 0;
+  GLuint shaded_program = 0;    // colour, depth and labels
+  GLuint geometry_program = 0;  // depth and incidence only
   GLuint framebuffer = 0;
   GLuint radiance_buffer = 0, depth_buffer = 0, label_buffer = 0, zbuffer = 0;
   GLuint white_texture = 0;
@@ -108,10 +124,10 @@ struct Renderer::Impl {
   std::vector<LightConfig> lights;
   double ambient = 0.15;
   std::vector<float> depth_scratch;
+  std::vector<std::pair<double, std::size_t>> draw_order;
 
   const GladGLContext& gl() const { return context->gl(); }
 
-  GLint Uniform(const char* name) const { return gl().GetUniformLocation(program, name); }
 
   GLuint CompileShader(GLenum type, const char* source) {
     GLuint shader = gl().CreateShader(type);
@@ -127,10 +143,12 @@ struct Renderer::Impl {
     return shader;
   }
 
-  void BuildProgram() {
+  GLuint BuildProgram(const char* fragment_body, int light_count) {
+    const std::string fragment_source = "#version 330 core\n#define kLightCount " +
+                                        std::to_string(light_count) + "\n" + fragment_body;
     GLuint vs = CompileShader(GL_VERTEX_SHADER, kVertexShader);
-    GLuint fs = CompileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-    program = gl().CreateProgram();
+    GLuint fs = CompileShader(GL_FRAGMENT_SHADER, fragment_source.c_str());
+    GLuint program = gl().CreateProgram();
     gl().AttachShader(program, vs);
     gl().AttachShader(program, fs);
     gl().LinkProgram(program);
@@ -143,6 +161,7 @@ struct Renderer::Impl {
     }
     gl().DeleteShader(vs);
     gl().DeleteShader(fs);
+    return program;
   }
 
   GLuint MakeColorBuffer(GLenum internal_format) {
@@ -156,7 +175,7 @@ struct Renderer::Impl {
   void BuildFramebuffer() {
     gl().GenFramebuffers(1, &framebuffer);
     gl().BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    radiance_buffer = MakeColorBuffer(GL_RGBA32F);
+    radiance_buffer = MakeColorBuffer(GL_RGBA16F);
     depth_buffer = MakeColorBuffer(GL_RG32F);
     label_buffer = MakeColorBuffer(GL_R16UI);
     zbuffer = MakeColorBuffer(GL_DEPTH_COMPONENT32F);
@@ -190,9 +209,9 @@ struct Renderer::Impl {
     gl().GenTextures(1, &texture);
     gl().BindTexture(GL_TEXTURE_2D, texture);
     gl().PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl().TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    gl().TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
     gl().GenerateMipmap(GL_TEXTURE_2D);
-    gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
     gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl().TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -208,7 +227,8 @@ Renderer::Renderer(GlContextKind kind, int width, int height) : impl_(std::make_
   impl_->context = MakeGlContext(kind);
   impl_->width = width;
   impl_->height = height;
-  impl_->BuildProgram();
+  impl_->shaded_program = impl_->BuildProgram(kFragmentShader, 0);
+  impl_->geometry_program = impl_->BuildProgram(kGeometryFragmentShader, 0);
   impl_->BuildFramebuffer();
   const std::uint8_t white[3] = {255, 255, 255};
   impl_->white_texture = impl_->UploadTexture(1, 1, white);
@@ -228,7 +248,8 @@ Renderer::~Renderer() {
                             impl_->zbuffer};
   gl.DeleteRenderbuffers(4, buffers);
   gl.DeleteFramebuffers(1, &impl_->framebuffer);
-  gl.DeleteProgram(impl_->program);
+  gl.DeleteProgram(impl_->shaded_program);
+  gl.DeleteProgram(impl_->geometry_program);
 }
 
 const std::string& Renderer::context_description() const {
@@ -298,6 +319,12 @@ void Renderer::SetInstances(std::vector<RenderInstance> instances) {
 
 void Renderer::SetLights(const std::vector<LightConfig>& lights, double ambient) {
   COGREC_CHECK(lights.size() <= kMaxLights, "too many lights for the shader");
+  if (lights.size() != impl_->lights.size()) {
+    impl_->context->MakeCurrent();
+    impl_->gl().DeleteProgram(impl_->shaded_program);
+    impl_->shaded_program =
+        impl_->BuildProgram(kFragmentShader, static_cast<int>(lights.size()));
+  }
   impl_->lights = lights;
   impl_->ambient = ambient;
 }
@@ -310,55 +337,69 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   const auto& gl = r.gl();
   gl.BindFramebuffer(GL_FRAMEBUFFER, r.framebuffer);
   gl.Viewport(0, 0, r.width, r.height);
+  COGREC_CHECK(request.color || request.labels || request.depth, "render request asks nothing");
   const GLenum draw_buffers[] = {request.color ? GL_COLOR_ATTACHMENT0 : GLenum(GL_NONE),
-                                 GL_COLOR_ATTACHMENT1,
+                                 request.depth ? GL_COLOR_ATTACHMENT1 : GLenum(GL_NONE),
                                  request.labels ? GL_COLOR_ATTACHMENT2 : GLenum(GL_NONE)};
   gl.DrawBuffers(3, draw_buffers);
   const float zero4[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const GLuint zero_label[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
   if (request.color) gl.ClearBufferfv(GL_COLOR, 0, zero4);
-  gl.ClearBufferfv(GL_COLOR, 1, zero4);
+  if (request.depth) gl.ClearBufferfv(GL_COLOR, 1, zero4);
   if (request.labels) gl.ClearBufferuiv(GL_COLOR, 2, zero_label);
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.Disable(GL_CULL_FACE);
 
-  gl.UseProgram(r.program);
+  const bool shaded = request.color || request.labels;
+  const GLuint program = shaded ? r.shaded_program : r.geometry_program;
+  auto uniform = [&](const char* name) { return gl.GetUniformLocation(program, name); };
+  gl.UseProgram(program);
   const Eigen::Matrix4f X_CW = ToMatrix4f(request.X_WC.inverse());
   const Eigen::Matrix4f projection =
       ProjectionFromIntrinsics(request.intrinsics, request.near_m, request.far_m);
-  gl.UniformMatrix4fv(r.Uniform("X_CW"), 1, GL_FALSE, X_CW.data());
-  gl.UniformMatrix4fv(r.Uniform("projection"), 1, GL_FALSE, projection.data());
+  gl.UniformMatrix4fv(uniform("X_CW"), 1, GL_FALSE, X_CW.data());
+  gl.UniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
   const Eigen::Vector3f camera_W = request.X_WC.translation().cast<float>();
-  gl.Uniform3fv(r.Uniform("camera_W"), 1, camera_W.data());
-  std::vector<float> light_positions, light_rgb;
-  for (const auto& light : r.lights) {
-    for (int k = 0; k < 3; ++k) {
-      light_positions.push_back(static_cast<float>(light.position_m[k]));
-      light_rgb.push_back(static_cast<float>(light.rgb[k] * light.intensity));
+  gl.Uniform3fv(uniform("camera_W"), 1, camera_W.data());
+  if (shaded) {
+    std::vector<float> light_positions, light_rgb;
+    for (const auto& light : r.lights) {
+      for (int k = 0; k < 3; ++k) {
+        light_positions.push_back(static_cast<float>(light.position_m[k]));
+        light_rgb.push_back(static_cast<float>(light.rgb[k] * light.intensity));
+      }
     }
+    const GLsizei light_count = static_cast<GLsizei>(r.lights.size());
+    if (light_count > 0) {
+      gl.Uniform3fv(uniform("light_position_W"), light_count, light_positions.data());
+      gl.Uniform3fv(uniform("light_rgb"), light_count, light_rgb.data());
+    }
+    gl.Uniform1f(uniform("ambient"), static_cast<float>(r.ambient));
+    gl.Uniform1i(uniform("albedo_texture"), 0);
+    gl.ActiveTexture(GL_TEXTURE0);
   }
-  const GLsizei light_count = static_cast<GLsizei>(r.lights.size());
-  gl.Uniform1i(r.Uniform("light_count"), light_count);
-  if (light_count > 0) {
-    gl.Uniform3fv(r.Uniform("light_position_W"), light_count, light_positions.data());
-    gl.Uniform3fv(r.Uniform("light_rgb"), light_count, light_rgb.data());
+  const GLint X_WO_location = uniform("X_WO");
+  const GLint tint_location = uniform("albedo_tint");
+  const GLint label_location = uniform("label");
+  // Nearest first, so that early depth testing skips shading hidden fragments.
+  r.draw_order.resize(r.instances.size());
+  for (std::size_t k = 0; k < r.instances.size(); ++k) {
+    r.draw_order[k] = {(r.instances[k].X_WO.translation() - request.X_WC.translation()).norm(), k};
   }
-  gl.Uniform1f(r.Uniform("ambient"), static_cast<float>(r.ambient));
-  gl.Uniform1i(r.Uniform("albedo_texture"), 0);
-  gl.ActiveTexture(GL_TEXTURE0);
-  const GLint X_WO_location = r.Uniform("X_WO");
-  const GLint tint_location = r.Uniform("albedo_tint");
-  const GLint label_location = r.Uniform("label");
-  for (const auto& instance : r.instances) {
+  std::sort(r.draw_order.begin(), r.draw_order.end());
+  for (const auto& [distance, k] : r.draw_order) {
+    const RenderInstance& instance = r.instances[k];
     const GpuMesh& mesh = r.meshes[instance.mesh_id];
     const Eigen::Matrix4f X_WO = ToMatrix4f(instance.X_WO);
     gl.UniformMatrix4fv(X_WO_location, 1, GL_FALSE, X_WO.data());
-    gl.Uniform3fv(tint_location, 1, mesh.tint.data());
-    gl.Uniform1ui(label_location, instance.label);
-    gl.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : r.white_texture);
+    if (shaded) {
+      gl.Uniform3fv(tint_location, 1, mesh.tint.data());
+      gl.Uniform1ui(label_location, instance.label);
+      gl.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : r.white_texture);
+    }
     gl.BindVertexArray(mesh.vao);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -381,14 +422,19 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   } else {
     images->radiance_rgb.clear();
   }
-  r.depth_scratch.resize(pixels * 2);
-  gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
-  gl.ReadPixels(0, 0, r.width, r.height, GL_RG, GL_FLOAT, r.depth_scratch.data());
-  images->depth_m.resize(pixels);
-  images->cos_incidence.resize(pixels);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    images->depth_m[i] = r.depth_scratch[2 * i];
-    images->cos_incidence[i] = r.depth_scratch[2 * i + 1];
+  if (request.depth) {
+    r.depth_scratch.resize(pixels * 2);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
+    gl.ReadPixels(0, 0, r.width, r.height, GL_RG, GL_FLOAT, r.depth_scratch.data());
+    images->depth_m.resize(pixels);
+    images->cos_incidence.resize(pixels);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      images->depth_m[i] = r.depth_scratch[2 * i];
+      images->cos_incidence[i] = r.depth_scratch[2 * i + 1];
+    }
+  } else {
+    images->depth_m.clear();
+    images->cos_incidence.clear();
   }
   if (request.labels) {
     images->labels.resize(pixels);

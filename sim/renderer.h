@@ -27,6 +27,7 @@ struct RenderRequest {
   double far_m = 20.0;
   bool color = true;   // linear radiance RGB
   bool labels = true;  // instance label per pixel
+  bool depth = true;   // depth along the optical axis and incidence cosine
 };
 
 // The ideal images of one view, row-major, row 0 at the top.

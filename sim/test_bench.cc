@@ -1,5 +1,7 @@
 #include "sim/test_bench.h"
 
+#include <chrono>
+
 #include "core/input_error.h"
 
 namespace cogrec::sim {
@@ -79,7 +81,7 @@ TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
     }
   }
   physics_ = std::make_unique<PhysicsWorld>(world_, catalogue, meshes, robot_.base_radius_m(),
-                                            robot_.base_height_m());
+                                            robot_.height_m());
   renderer_ = std::make_unique<Renderer>(options.context, kinect_.params().width,
                                          kinect_.params().height);
   std::vector<RenderInstance> instances;
@@ -105,36 +107,44 @@ void TestBench::RenderViews(const BasePose2d& base, double pan_rad, double tilt_
   RenderRequest rgb_request;
   rgb_request.intrinsics = kinect_.rgb_intrinsics();
   rgb_request.X_WC = *X_WC;
+  rgb_request.depth = false;
+  using Clock = std::chrono::steady_clock;
+  auto elapsed_ms = [](Clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+  };
+  auto start = Clock::now();
   renderer_->Render(rgb_request, &views->rgb);
+  views->rgb_ms = elapsed_ms(start);
 
   RenderRequest depth_request;
   depth_request.intrinsics = kinect_.depth_intrinsics();
   depth_request.X_WC = *X_WD;
   depth_request.color = false;
   depth_request.labels = false;
+  start = Clock::now();
   renderer_->Render(depth_request, &views->depth);
+  views->depth_ms = elapsed_ms(start);
   if (!kinect_.params().ideal) {
     RenderRequest projector_request = depth_request;
     projector_request.X_WC = *X_WD * kinect_.X_DP();
+    start = Clock::now();
     renderer_->Render(projector_request, &views->projector);
+    views->projector_ms = elapsed_ms(start);
   }
 }
 
-SimFrame TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
-                                const RigidTransform& X_WD, std::uint64_t noise_seed) const {
-  SimFrame out;
-  RgbdFrame& frame = out.frame;
+void TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
+                            const RigidTransform& X_WD, std::uint64_t noise_seed, SimFrame* out) {
+  RgbdFrame& frame = out->frame;
   frame.rgb_intrinsics = kinect_.rgb_intrinsics();
   frame.depth_intrinsics = kinect_.depth_intrinsics();
   frame.X_WC = X_WC;
   frame.X_WD = X_WD;
-  std::vector<float> depth_m;
   kinect_.MakeDepth(views.depth, kinect_.params().ideal ? views.depth : views.projector,
-                    noise_seed, &frame.raw_disparity, &depth_m);
-  kinect_.RegisterDepth(depth_m, X_WC.inverse() * X_WD, &frame.depth_registered_m);
+                    noise_seed, &frame.raw_disparity, &depth_scratch_m_);
+  kinect_.RegisterDepth(depth_scratch_m_, X_WC.inverse() * X_WD, &frame.depth_registered_m);
   kinect_.MakeRgb(views.rgb, noise_seed, &frame.rgb);
-  out.labels = views.rgb.labels;
-  return out;
+  out->labels = views.rgb.labels;
 }
 
 SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_rad) {
@@ -142,7 +152,8 @@ SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_
   RigidTransform X_WC, X_WD;
   RenderViews(base, pan_rad, tilt_rad, &views, &X_WC, &X_WD);
   const std::uint64_t noise_seed = (static_cast<std::uint64_t>(seed_) << 32) ^ frame_count_;
-  SimFrame frame = ApplySensor(views, X_WC, X_WD, noise_seed);
+  SimFrame frame;
+  ApplySensor(views, X_WC, X_WD, noise_seed, &frame);
   frame.frame.timestamp_s = static_cast<double>(frame_count_) / kinect_.params().frame_rate_hz;
   ++frame_count_;
   return frame;

@@ -57,11 +57,14 @@ class TestBench {
   // The three ideal views a capture renders, for benchmarks that time the stages apart.
   struct Views {
     RenderImages rgb, depth, projector;
+    // Wall time of each view, drawn and read back [ms].
+    double rgb_ms = 0.0, depth_ms = 0.0, projector_ms = 0.0;
   };
   void RenderViews(const BasePose2d& base, double pan_rad, double tilt_rad, Views* views,
                    RigidTransform* X_WC, RigidTransform* X_WD);
-  SimFrame ApplySensor(const Views& views, const RigidTransform& X_WC, const RigidTransform& X_WD,
-                       std::uint64_t noise_seed) const;
+  // Applies the Kinect model to rendered views; `out` keeps its buffers from call to call.
+  void ApplySensor(const Views& views, const RigidTransform& X_WC, const RigidTransform& X_WD,
+                   std::uint64_t noise_seed, SimFrame* out);
 
  private:
   WorldConfig world_;
@@ -71,6 +74,7 @@ class TestBench {
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<Renderer> renderer_;
   std::uint64_t frame_count_ = 0;
+  std::vector<float> depth_scratch_m_;  // unregistered depth of the last capture
 };
 
 }  // namespace cogrec::sim

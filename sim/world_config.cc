@@ -62,15 +62,6 @@ bool OnFloor(const RoomConfig& room, double x_m, double y_m) {
          y_m <= room.length_m + kEdgeSlackM;
 }
 
-// A point of the world's floor plane expressed in the table's frame T (origin at the centre of its
-// top, x and y along its sides).
-std::array<double, 2> InTableFrame(const TableConfig& table, double x_W, double y_W) {
-  const double dx = x_W - table.center_m[0];
-  const double dy = y_W - table.center_m[1];
-  const double c = std::cos(table.yaw_rad);
-  const double s = std::sin(table.yaw_rad);
-  return {c * dx + s * dy, -s * dx + c * dy};
-}
 
 std::string Describe(const TableConfig& table) {
   return "table '" + table.name + "' (" + Format(table.size_m[0]) + " x " +
@@ -224,6 +215,14 @@ RobotConfig ReadRobot(const YamlReader& reader, const RoomConfig& room) {
 }
 
 }  // namespace
+
+std::array<double, 2> InTableFrame(const TableConfig& table, double x_W, double y_W) {
+  const double dx = x_W - table.center_m[0];
+  const double dy = y_W - table.center_m[1];
+  const double c = std::cos(table.yaw_rad);
+  const double s = std::sin(table.yaw_rad);
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
 
 WorldConfig LoadWorldConfig(const std::string& path) {
   const YamlReader root = YamlReader::LoadFile(path);

@@ -30,6 +30,10 @@ struct TableConfig {
   std::array<double, 3> rgb{0.6, 0.45, 0.3};
 };
 
+// A floor point (x, y) of the world in the table's frame T: origin under the centre of its top,
+// x and y along its sides [m].
+std::array<double, 2> InTableFrame(const TableConfig& table, double x_W, double y_W);
+
 // Where an object starts: a fixed (x, y, yaw) on a table, or a random spot in a region of it.
 struct ObjectPlacement {
   std::string table;  // name of the table the object stands on
