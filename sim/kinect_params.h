@@ -43,7 +43,7 @@ struct KinectParams {
   // RGB sensor: auto-exposure aims at this mean level (0..1) up to max_gain; shot noise grows with
   // signal, read noise with gain.
   double rgb_target_level = 0.45;
-  double rgb_max_gain = 4.0;
+  double rgb_max_gain = 2.0;
   double rgb_shot_noise = 0.012;
   double rgb_read_noise = 0.004;
   double rgb_gamma = 2.2;

@@ -2,3 +2,4 @@
 # Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared).
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(app)

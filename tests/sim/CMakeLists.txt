@@ -6,3 +6,4 @@ cogrec_add_test(NAME physics_world_test SOURCES physics_world_test.cc LIBS cogre
 cogrec_add_test(NAME kinect_model_test SOURCES kinect_model_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME renderer_test SOURCES renderer_test.cc LIBS cogrec_sim)
 add_dependencies(mesh_test cogrec_make_models)
+cogrec_add_test(NAME test_bench_test SOURCES test_bench_test.cc LIBS cogrec_sim LABELS slow)

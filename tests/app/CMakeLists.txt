@@ -1,0 +1,4 @@
+cogrec_add_test(NAME cli_test SOURCES cli_test.cc
+  LIBS cogrec_frame_io ${OpenCV_LIBS} pcl_common pcl_io LABELS slow)
+target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR} ${PCL_INCLUDE_DIRS})
+add_dependencies(cli_test cogrec)
