@@ -108,8 +108,8 @@ Action AddRenderCommand(CLI::App* render) {
   render->add_option("--out", flags->out, "Output directory (written whole or not at all)")
       ->required();
   render->footer(
-      "Writes DIR/rgb.png, depth.png (16-bit mm, registered to rgb), disparity_raw.png (11-bit "
-      "raw disparity), labels.png (16-bit instance ids), cloud.pcd (organized XYZRGB, camera "
+      "Writes DIR/rgb.png, depth.png (16-bit mm, registered to rgb), depth_raw.png (16-bit mm on "
+      "the depth camera's grid), disparity_raw.png (11-bit raw disparity), labels.png (16-bit instance ids), cloud.pcd (organized XYZRGB, camera "
       "optical frame) frame.json (intrinsics, X_WC, id-to-object map, seed, context) and preview.png (RGB, false-colour depth and labels side by side).");
   return [flags] { return RunRender(*flags); };
 }

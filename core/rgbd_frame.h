@@ -19,6 +19,9 @@ struct RgbdFrame {
   std::vector<float> depth_registered_m;
   // Raw 11-bit disparity on the depth camera's own grid; kNoDisparity where there is no reading.
   std::vector<std::uint16_t> raw_disparity;
+  // Metric depth on the depth camera's own grid (unregistered) [m]; NaN where there is no
+  // reading. May be empty where only the disparity is known.
+  std::vector<float> depth_raw_m;
   // The RGB optical frame C and the depth optical frame D in the world W.
   RigidTransform X_WC = RigidTransform::Identity();
   RigidTransform X_WD = RigidTransform::Identity();

@@ -142,6 +142,17 @@ void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
                   const_cast<std::uint16_t*>(frame.raw_disparity.data()));
       WriteImage(staging / "disparity_raw.png", raw);
     }
+    if (!frame.depth_raw_m.empty()) {
+      cv::Mat raw_mm(KD.height, KD.width, CV_16UC1);
+      for (std::size_t i = 0; i < frame.depth_raw_m.size(); ++i) {
+        const float z = frame.depth_raw_m[i];
+        raw_mm.ptr<std::uint16_t>()[i] =
+            std::isfinite(z) && z > 0.0f
+                ? static_cast<std::uint16_t>(std::min(std::lround(z * 1000.0f), 65535L))
+                : 0;
+      }
+      WriteImage(staging / "depth_raw.png", raw_mm);
+    }
     if (!labels.empty()) {
       cv::Mat label_image(H, W, CV_16UC1, const_cast<std::uint16_t*>(labels.data()));
       WriteImage(staging / "labels.png", label_image);
@@ -215,6 +226,15 @@ RgbdFrame ReadFrameDir(const std::string& dir, std::vector<std::uint16_t>* label
   if (fs::exists(root / "disparity_raw.png")) {
     cv::Mat raw = ReadImage(root / "disparity_raw.png", CV_16UC1, frame.depth_intrinsics);
     frame.raw_disparity.assign(raw.ptr<std::uint16_t>(), raw.ptr<std::uint16_t>() + raw.total());
+  }
+  if (fs::exists(root / "depth_raw.png")) {
+    cv::Mat raw_mm = ReadImage(root / "depth_raw.png", CV_16UC1, frame.depth_intrinsics);
+    frame.depth_raw_m.resize(raw_mm.total());
+    for (std::size_t i = 0; i < raw_mm.total(); ++i) {
+      const std::uint16_t mm = raw_mm.ptr<std::uint16_t>()[i];
+      frame.depth_raw_m[i] =
+          mm == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(mm) * 0.001f;
+    }
   }
   if (labels != nullptr) {
     labels->clear();

@@ -14,6 +14,7 @@ namespace cogrec {
 //   rgb.png             8-bit RGB
 //   depth.png           16-bit depth registered to rgb.png [mm], 0 = no reading
 //   disparity_raw.png   16-bit raw 11-bit Kinect disparity on the depth grid, 2047 = no reading
+//   depth_raw.png       16-bit depth on the depth camera's own grid [mm], 0 = no reading
 //   labels.png          16-bit instance ids on the rgb grid, 0 = no object (simulated frames only)
 //   cloud.pcd           organized XYZRGB in the RGB optical frame [m], NaN = no reading
 //   frame.json          intrinsics, X_WC and X_WD (4 x 4 row-major), plus `metadata`
@@ -23,7 +24,7 @@ namespace cogrec {
 void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
                    const std::vector<std::uint16_t>& labels, const nlohmann::json& metadata);
 
-// Reads rgb.png, depth.png, disparity_raw.png (when present) and frame.json. Throws InputError
+// Reads rgb.png, depth.png, disparity_raw.png and depth_raw.png (when present) and frame.json. Throws InputError
 // naming the file and the problem.
 RgbdFrame ReadFrameDir(const std::string& dir, std::vector<std::uint16_t>* labels = nullptr,
                        nlohmann::json* metadata = nullptr);

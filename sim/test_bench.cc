@@ -141,8 +141,8 @@ void TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
   frame.X_WC = X_WC;
   frame.X_WD = X_WD;
   kinect_.MakeDepth(views.depth, kinect_.params().ideal ? views.depth : views.projector,
-                    noise_seed, &frame.raw_disparity, &depth_scratch_m_);
-  kinect_.RegisterDepth(depth_scratch_m_, X_WC.inverse() * X_WD, &frame.depth_registered_m);
+                    noise_seed, &frame.raw_disparity, &frame.depth_raw_m);
+  kinect_.RegisterDepth(frame.depth_raw_m, X_WC.inverse() * X_WD, &frame.depth_registered_m);
   kinect_.MakeRgb(views.rgb, noise_seed, &frame.rgb);
   out->labels = views.rgb.labels;
 }

@@ -74,7 +74,6 @@ class TestBench {
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<Renderer> renderer_;
   std::uint64_t frame_count_ = 0;
-  std::vector<float> depth_scratch_m_;  // unregistered depth of the last capture
 };
 
 }  // namespace cogrec::sim

@@ -118,6 +118,7 @@ TEST_F(RenderCliTest, WritesEveryFileOfTheFrameDirectory) {
   const RgbdFrame frame = ReadFrameDir(out_.string());
   EXPECT_EQ(frame.rgb_intrinsics.fx, 525.0);
   EXPECT_EQ(frame.raw_disparity.size(), 640u * 480u);
+  EXPECT_EQ(frame.depth_raw_m.size(), 640u * 480u);
 }
 
 TEST_F(RenderCliTest, SameSeedWritesTheSameImages) {
