@@ -16,6 +16,7 @@ set_target_properties(cogrec_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(cogrec_sim
   catalogue.cc
+  furniture.cc
   gl/egl_context.cc
   gl/gl_context.cc
   gl/osmesa_context.cc

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -237,23 +239,35 @@ void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTr
   const Eigen::Vector3f t = X_CD.translation().cast<float>();
   const float fx = static_cast<float>(K_rgb.fx), fy = static_cast<float>(K_rgb.fy);
   const float cx = static_cast<float>(K_rgb.cx), cy = static_cast<float>(K_rgb.cy);
-  float* out = registered_m->data();
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const float z = depth_m[static_cast<std::size_t>(v) * W + u];
-      if (!(z > 0.0f)) continue;
-      const float x = ray_x[u] * z, y = ray_y[v] * z;
-      const float xc = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z + t.x();
-      const float yc = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z + t.y();
-      const float zc = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z + t.z();
-      if (zc <= 0.0f) continue;
-      const int ur = RoundToInt(fx * xc / zc + cx);
-      const int vr = RoundToInt(fy * yc / zc + cy);
-      if (ur < 0 || vr < 0 || ur >= W || vr >= H) continue;
-      // Keep the nearest surface per RGB pixel (NaN compares false: first write wins).
-      float& target = out[static_cast<std::size_t>(vr) * W + ur];
-      if (!(target <= zc)) target = zc;
+  // Z-buffer as the bit patterns of positive floats, which order like the floats themselves: an
+  // atomic minimum per pixel makes the result independent of how the rows are split.
+  constexpr std::uint32_t kFar = 0x7F800000u;  // +infinity
+  std::vector<std::uint32_t> zbuffer(static_cast<std::size_t>(W) * H, kFar);
+  ParallelRows(H, [&](int row_begin, int row_end) {
+    for (int v = row_begin; v < row_end; ++v) {
+      for (int u = 0; u < W; ++u) {
+        const float z = depth_m[static_cast<std::size_t>(v) * W + u];
+        if (!(z > 0.0f)) continue;
+        const float x = ray_x[u] * z, y = ray_y[v] * z;
+        const float xc = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z + t.x();
+        const float yc = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z + t.y();
+        const float zc = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z + t.z();
+        if (zc <= 0.0f) continue;
+        const int ur = RoundToInt(fx * xc / zc + cx);
+        const int vr = RoundToInt(fy * yc / zc + cy);
+        if (ur < 0 || vr < 0 || ur >= W || vr >= H) continue;
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(zc);
+        std::atomic_ref<std::uint32_t> target(zbuffer[static_cast<std::size_t>(vr) * W + ur]);
+        std::uint32_t current = target.load(std::memory_order_relaxed);
+        while (bits < current &&
+               !target.compare_exchange_weak(current, bits, std::memory_order_relaxed)) {
+        }
+      }
     }
+  });
+  float* out = registered_m->data();
+  for (std::size_t i = 0; i < zbuffer.size(); ++i) {
+    if (zbuffer[i] != kFar) out[i] = std::bit_cast<float>(zbuffer[i]);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "core/input_error.h"
+#include "sim/furniture.h"
 
 namespace cogrec::sim {
 namespace {
@@ -53,8 +54,6 @@ constexpr double kFellBelowM = 0.01;
 constexpr double kRestHeightToleranceM = 0.005;
 constexpr double kMaxStandingTiltRad = 20.0 * kPi / 180.0;
 
-// Same legs as the renderer's tables (sim/test_bench.cc): 4 cm square, 2 cm in from the edges.
-constexpr double kLegSideM = 0.04;
 
 // The robot's cylinder is lifted off the floor so that the floor never touches it.
 constexpr double kBaseLiftM = 0.01;
@@ -269,8 +268,8 @@ struct PhysicsWorld::Impl {
   // `shape` is owned by `shapes`.
   btRigidBody* AddStatic(btCollisionShape* shape, const btTransform& X_WS, const std::string& name);
   btBoxShape* Box(double sx, double sy, double sz);
-  void AddRoom();
-  void AddTable(const TableConfig& table);
+  // The floor, walls and tables of FurnitureBoxes(), each a static box.
+  void AddFurniture();
   void AddObjects(const Catalogue& catalogue, const std::map<std::string, Mesh>& meshes);
   btTransform SpawnTransform(const Object& object, double x, double y, double yaw) const;
   // The first of `placed` that object i comes closer to than `gap_m`, or -1.
@@ -355,47 +354,21 @@ btRigidBody* PhysicsWorld::Impl::AddStatic(btCollisionShape* shape, const btTran
   return statics.back().get();
 }
 
-void PhysicsWorld::Impl::AddRoom() {
-  const RoomConfig& room = world.room;
-  const double t = room.wall_thickness_m;
-  const double w = room.width_m;
-  const double l = room.length_m;
-  const double h = room.wall_height_m;
-  // Laid out as the renderer draws the room (sim/test_bench.cc): walls outside the rectangle.
-  floor = AddStatic(Box(w + 2 * t, l + 2 * t, 0.1), PlanarTransform(w / 2, l / 2, -0.05, 0.0),
-                    "the floor");
-  wall_names = {"the wall at x = 0 m", "the wall at x = " + Format(w) + " m", "the wall at y = 0 m",
-                "the wall at y = " + Format(l) + " m"};
-  AddStatic(Box(w + 2 * t, t, h), PlanarTransform(w / 2, -t / 2, h / 2, 0.0), wall_names[2]);
-  AddStatic(Box(w + 2 * t, t, h), PlanarTransform(w / 2, l + t / 2, h / 2, 0.0), wall_names[3]);
-  AddStatic(Box(t, l, h), PlanarTransform(-t / 2, l / 2, h / 2, 0.0), wall_names[0]);
-  AddStatic(Box(t, l, h), PlanarTransform(w + t / 2, l / 2, h / 2, 0.0), wall_names[1]);
-}
-
-void PhysicsWorld::Impl::AddTable(const TableConfig& table) {
-  const double sx = table.size_m[0];
-  const double sy = table.size_m[1];
-  const double top_z = table.size_m[2];
-  const double leg_height = top_z - table.top_thickness_m;
-  auto owned = std::make_unique<btCompoundShape>();
-  btCompoundShape* compound = owned.get();
-  shapes.push_back(std::move(owned));
-  btTransform X_TTop;
-  X_TTop.setIdentity();
-  X_TTop.setOrigin(btVector3(0, 0, btScalar(top_z - table.top_thickness_m / 2)));
-  compound->addChildShape(X_TTop, Box(sx, sy, table.top_thickness_m));
-  for (const int side_x : {-1, 1}) {
-    for (const int side_y : {-1, 1}) {
-      btTransform X_TLeg;
-      X_TLeg.setIdentity();
-      X_TLeg.setOrigin(btVector3(btScalar(side_x * (sx / 2 - kLegSideM)),
-                                 btScalar(side_y * (sy / 2 - kLegSideM)),
-                                 btScalar(leg_height / 2)));
-      compound->addChildShape(X_TLeg, Box(kLegSideM, kLegSideM, leg_height));
-    }
+void PhysicsWorld::Impl::AddFurniture() {
+  const std::vector<FurnitureBox> boxes = FurnitureBoxes(world);
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const FurnitureBox& box = boxes[k];
+    btTransform X_WB;
+    X_WB.setOrigin(ToBt(box.X_WB.translation()));
+    const Eigen::Quaterniond q(box.X_WB.linear());
+    X_WB.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()),
+                                  btScalar(q.w())));
+    const btCollisionObject* body =
+        AddStatic(Box(box.size_m.x(), box.size_m.y(), box.size_m.z()), X_WB, box.name);
+    // FurnitureBoxes lists the floor, then the walls at x = 0, x = width, y = 0, y = length.
+    if (k == 0) floor = body;
+    if (k >= 1 && k <= 4) wall_names[k - 1] = box.name;
   }
-  AddStatic(compound, PlanarTransform(table.center_m[0], table.center_m[1], 0.0, table.yaw_rad),
-            "table '" + table.name + "'");
 }
 
 void PhysicsWorld::Impl::AddObjects(const Catalogue& catalogue,
@@ -651,8 +624,7 @@ PhysicsWorld::PhysicsWorld(const WorldConfig& world, const Catalogue& catalogue,
                            double robot_height_m)
     : impl_(std::make_unique<Impl>(world, robot_radius_m, robot_height_m)) {
   // Order matters for bit-identical runs: room, tables, then objects in world-file order.
-  impl_->AddRoom();
-  for (const TableConfig& table : impl_->world.tables) impl_->AddTable(table);
+  impl_->AddFurniture();
   impl_->AddObjects(catalogue, meshes);
 
   while (true) {

@@ -3,61 +3,18 @@
 #include <chrono>
 
 #include "core/input_error.h"
+#include "sim/furniture.h"
 
 namespace cogrec::sim {
 namespace {
 
-RigidTransform Translation(double x, double y, double z) {
-  RigidTransform X = RigidTransform::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
-Eigen::Vector3f ToVector3f(const std::array<double, 3>& rgb) {
-  return Eigen::Vector3d(rgb[0], rgb[1], rgb[2]).cast<float>();
-}
-
-// Floor, walls and tables: static furniture, label 0. Box meshes are centred on their origin.
+// Floor, walls and tables: static furniture, label 0, as physics lays them out.
 void AddFurniture(const WorldConfig& world, Renderer* renderer,
                   std::vector<RenderInstance>* instances) {
-  const RoomConfig& room = world.room;
-  const double t = room.wall_thickness_m;
-  const double h = room.wall_height_m;
-  const int floor = renderer->AddMesh(MakeBoxMesh(
-      Eigen::Vector3f(room.width_m + 2 * t, room.length_m + 2 * t, 0.02f),
-      ToVector3f(room.floor_rgb)));
-  instances->push_back({floor, Translation(room.width_m / 2, room.length_m / 2, -0.01), 0});
-  const Eigen::Vector3f wall_rgb = ToVector3f(room.wall_rgb);
-  const int wall_x = renderer->AddMesh(
-      MakeBoxMesh(Eigen::Vector3f(room.width_m + 2 * t, t, h), wall_rgb));
-  const int wall_y = renderer->AddMesh(MakeBoxMesh(Eigen::Vector3f(t, room.length_m, h), wall_rgb));
-  instances->push_back({wall_x, Translation(room.width_m / 2, -t / 2, h / 2), 0});
-  instances->push_back({wall_x, Translation(room.width_m / 2, room.length_m + t / 2, h / 2), 0});
-  instances->push_back({wall_y, Translation(-t / 2, room.length_m / 2, h / 2), 0});
-  instances->push_back({wall_y, Translation(room.width_m + t / 2, room.length_m / 2, h / 2), 0});
-
-  for (const TableConfig& table : world.tables) {
-    RigidTransform X_WT = Translation(table.center_m[0], table.center_m[1], 0.0);
-    X_WT.linear() =
-        Eigen::AngleAxisd(table.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const double top_z = table.size_m[2];
-    const Eigen::Vector3f rgb = ToVector3f(table.rgb);
-    const int top = renderer->AddMesh(MakeBoxMesh(
-        Eigen::Vector3f(table.size_m[0], table.size_m[1], table.top_thickness_m), rgb));
-    instances->push_back({top, X_WT * Translation(0, 0, top_z - table.top_thickness_m / 2), 0});
-    const double leg = 0.04;
-    const double leg_height = top_z - table.top_thickness_m;
-    const int leg_mesh =
-        renderer->AddMesh(MakeBoxMesh(Eigen::Vector3f(leg, leg, leg_height), rgb * 0.8f));
-    for (int sx : {-1, 1}) {
-      for (int sy : {-1, 1}) {
-        instances->push_back(
-            {leg_mesh,
-             X_WT * Translation(sx * (table.size_m[0] / 2 - leg), sy * (table.size_m[1] / 2 - leg),
-                                leg_height / 2),
-             0});
-      }
-    }
+  for (const FurnitureBox& box : FurnitureBoxes(world)) {
+    const Eigen::Vector3f rgb = Eigen::Vector3d(box.rgb[0], box.rgb[1], box.rgb[2]).cast<float>();
+    instances->push_back(
+        {renderer->AddMesh(MakeBoxMesh(box.size_m.cast<float>(), rgb)), box.X_WB, 0});
   }
 }
 

@@ -132,10 +132,12 @@ class EglContext final : public GlContext {
       if (surface_ == EGL_NO_SURFACE) Fail("eglCreatePbufferSurface failed on " + detail);
     }
     DoMakeCurrent();
+    MarkCurrent();
     LoadFunctions(&LoadEglProc, detail);
   }
 
   ~EglContext() override {
+    ForgetCurrent();
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
     eglDestroyContext(display_, context_);

@@ -6,6 +6,8 @@
 
 namespace cogrec::sim {
 
+thread_local GlContext* GlContext::current_ = nullptr;
+
 std::string ToString(GlContextKind kind) {
   return kind == GlContextKind::kOsmesa ? "osmesa" : "egl";
 }

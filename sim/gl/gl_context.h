@@ -26,8 +26,13 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
-  // Binds the context to the calling thread; aborts when the platform refuses.
-  void MakeCurrent() { DoMakeCurrent(); }
+  // Binds the context to the calling thread (a no-op when it already is); throws
+  // GlContextError when the platform refuses.
+  void MakeCurrent() {
+    if (current_ == this) return;
+    DoMakeCurrent();
+    current_ = this;
+  }
   // The GL function table of this context; valid while it is current.
   const GladGLContext& gl() const { return gl_; }
   GlContextKind kind() const { return kind_; }
@@ -36,12 +41,18 @@ class GlContext {
 
  protected:
   explicit GlContext(GlContextKind kind) : kind_(kind) {}
+  // Backends call this from their destructor, and after binding the context themselves.
+  void ForgetCurrent() {
+    if (current_ == this) current_ = nullptr;
+  }
+  void MarkCurrent() { current_ = this; }
   virtual void DoMakeCurrent() = 0;
   // Loads the GL table through `load` and checks the version; throws GlContextError.
   using ProcLoader = GLADapiproc (*)(const char* name);
   void LoadFunctions(ProcLoader load, const std::string& platform_detail);
 
  private:
+  static thread_local GlContext* current_;
   GladGLContext gl_{};
   GlContextKind kind_;
   std::string description_;

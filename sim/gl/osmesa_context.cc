@@ -38,10 +38,14 @@ class OsmesaContext final : public GlContext {
           "installed and built with gallium llvmpipe?)");
     }
     DoMakeCurrent();
+    MarkCurrent();
     LoadFunctions(&LoadOsmesaProc, "");
   }
 
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override {
+    ForgetCurrent();
+    OSMesaDestroyContext(context_);
+  }
 
  protected:
   void DoMakeCurrent() override {
