@@ -86,6 +86,11 @@ void main() {
 }
 )";
 
+// Nothing to shade: the z-buffer alone holds the answer.
+constexpr const char* kDepthOnlyFragmentShader = R"(
+void main() {}
+)";
+
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0, texture = 0;
   GLsizei index_count = 0;
@@ -116,6 +121,7 @@ struct Renderer::Impl {
   int height = 0;
   GLuint shaded_program = 0;    // colour, depth and labels
   GLuint geometry_program = 0;  // depth and incidence only
+  GLuint depth_only_program = 0;  // the z-buffer only
   GLuint framebuffer = 0;
   GLuint radiance_buffer = 0, depth_buffer = 0, label_buffer = 0, zbuffer = 0;
   GLuint white_texture = 0;
@@ -229,6 +235,7 @@ Renderer::Renderer(GlContextKind kind, int width, int height) : impl_(std::make_
   impl_->height = height;
   impl_->shaded_program = impl_->BuildProgram(kFragmentShader, 0);
   impl_->geometry_program = impl_->BuildProgram(kGeometryFragmentShader, 0);
+  impl_->depth_only_program = impl_->BuildProgram(kDepthOnlyFragmentShader, 0);
   impl_->BuildFramebuffer();
   const std::uint8_t white[3] = {255, 255, 255};
   impl_->white_texture = impl_->UploadTexture(1, 1, white);
@@ -250,6 +257,7 @@ Renderer::~Renderer() {
   gl.DeleteFramebuffers(1, &impl_->framebuffer);
   gl.DeleteProgram(impl_->shaded_program);
   gl.DeleteProgram(impl_->geometry_program);
+  gl.DeleteProgram(impl_->depth_only_program);
 }
 
 const std::string& Renderer::context_description() const {
@@ -338,15 +346,17 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, r.framebuffer);
   gl.Viewport(0, 0, r.width, r.height);
   COGREC_CHECK(request.color || request.labels || request.depth, "render request asks nothing");
+  const bool depth_only = request.depth && !request.incidence && !request.color && !request.labels;
+  const bool depth_attachment = request.depth && !depth_only;
   const GLenum draw_buffers[] = {request.color ? GL_COLOR_ATTACHMENT0 : GLenum(GL_NONE),
-                                 request.depth ? GL_COLOR_ATTACHMENT1 : GLenum(GL_NONE),
+                                 depth_attachment ? GL_COLOR_ATTACHMENT1 : GLenum(GL_NONE),
                                  request.labels ? GL_COLOR_ATTACHMENT2 : GLenum(GL_NONE)};
   gl.DrawBuffers(3, draw_buffers);
   const float zero4[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const GLuint zero_label[4] = {0, 0, 0, 0};
   const float far_depth = 1.0f;
   if (request.color) gl.ClearBufferfv(GL_COLOR, 0, zero4);
-  if (request.depth) gl.ClearBufferfv(GL_COLOR, 1, zero4);
+  if (depth_attachment) gl.ClearBufferfv(GL_COLOR, 1, zero4);
   if (request.labels) gl.ClearBufferuiv(GL_COLOR, 2, zero_label);
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Enable(GL_DEPTH_TEST);
@@ -354,7 +364,8 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   gl.Disable(GL_CULL_FACE);
 
   const bool shaded = request.color || request.labels;
-  const GLuint program = shaded ? r.shaded_program : r.geometry_program;
+  const GLuint program =
+      shaded ? r.shaded_program : (depth_only ? r.depth_only_program : r.geometry_program);
   auto uniform = [&](const char* name) { return gl.GetUniformLocation(program, name); };
   gl.UseProgram(program);
   const Eigen::Matrix4f X_CW = ToMatrix4f(request.X_WC.inverse());
@@ -422,7 +433,20 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   } else {
     images->radiance_rgb.clear();
   }
-  if (request.depth) {
+  if (depth_only) {
+    // Window depth back to z along the optical axis; the far plane means nothing was hit.
+    r.depth_scratch.resize(pixels);
+    gl.ReadPixels(0, 0, r.width, r.height, GL_DEPTH_COMPONENT, GL_FLOAT, r.depth_scratch.data());
+    const double n = request.near_m, f = request.far_m;
+    const float a = static_cast<float>((f + n) / (f - n));
+    const float b = static_cast<float>(-2.0 * f * n / (f - n));
+    images->depth_m.resize(pixels);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      const float window = r.depth_scratch[i];
+      images->depth_m[i] = window >= 1.0f ? 0.0f : b / (2.0f * window - 1.0f - a);
+    }
+    images->cos_incidence.clear();
+  } else if (request.depth) {
     r.depth_scratch.resize(pixels * 2);
     gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
     gl.ReadPixels(0, 0, r.width, r.height, GL_RG, GL_FLOAT, r.depth_scratch.data());

@@ -27,7 +27,10 @@ struct RenderRequest {
   double far_m = 20.0;
   bool color = true;   // linear radiance RGB
   bool labels = true;  // instance label per pixel
-  bool depth = true;   // depth along the optical axis and incidence cosine
+  bool depth = true;   // depth along the optical axis
+  // With depth alone: also the incidence cosine. Without it (and without colour and labels) the
+  // view is drawn with no fragment shading at all and depth is read from the z-buffer.
+  bool incidence = true;
 };
 
 // The ideal images of one view, row-major, row 0 at the top.

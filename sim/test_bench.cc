@@ -84,6 +84,7 @@ void TestBench::RenderViews(const BasePose2d& base, double pan_rad, double tilt_
   if (!kinect_.params().ideal) {
     RenderRequest projector_request = depth_request;
     projector_request.X_WC = *X_WD * kinect_.X_DP();
+    projector_request.incidence = false;
     start = Clock::now();
     renderer_->Render(projector_request, &views->projector);
     views->projector_ms = elapsed_ms(start);

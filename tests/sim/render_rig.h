@@ -44,6 +44,7 @@ inline void RenderDepthAndProjector(Renderer* renderer, const KinectModel& kinec
   request.labels = false;
   renderer->Render(request, depth);
   request.X_WC = kinect.X_DP();
+  request.incidence = false;
   renderer->Render(request, projector);
 }
 

@@ -73,6 +73,25 @@ TEST_P(RendererContractTest, BoxProjectsWhereThePinholeModelPutsIt) {
   EXPECT_EQ(images.labels[0], 0);
 }
 
+TEST_P(RendererContractTest, DepthOnlyViewReadsTheSameDepthFromTheZBuffer) {
+  testing::SetUpRig(&renderer_, {BoxInView{{0, 0, 3.005}, {20, 20, 0.01}},
+                                 BoxInView{{0.2, 0, 1.2}, {0.3, 0.3, 0.3}, 0.5}});
+  RenderRequest request;
+  request.intrinsics = kinect_.depth_intrinsics();
+  request.color = request.labels = false;
+  RenderImages shaded, depth_only;
+  renderer_.Render(request, &shaded);
+  request.incidence = false;
+  renderer_.Render(request, &depth_only);
+  ASSERT_EQ(depth_only.depth_m.size(), shaded.depth_m.size());
+  EXPECT_TRUE(depth_only.cos_incidence.empty());
+  std::size_t agree = 0;
+  for (std::size_t i = 0; i < shaded.depth_m.size(); ++i) {
+    agree += std::abs(depth_only.depth_m[i] - shaded.depth_m[i]) < 1e-4f;
+  }
+  EXPECT_GE(agree, shaded.depth_m.size() * 999 / 1000);
+}
+
 TEST_P(RendererContractTest, LightLevelChangesTheImage) {
   testing::SetUpRig(&renderer_, {BoxInView{{0, 0, 1.505}, {20, 20, 0.01}}});
   RenderRequest request;
