@@ -34,6 +34,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(core)
 add_subdirectory(frame_io)
 add_subdirectory(sim)
+add_subdirectory(search)
+add_subdirectory(recognition)
 add_subdirectory(models)
 add_subdirectory(app)
 

@@ -14,7 +14,9 @@ function(cogrec_add_test)
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")
   endif()
+  # Test names start with the binary's name, so `ctest -R search_` picks a folder's tests.
   gtest_discover_tests(${ARG_NAME}
+    TEST_PREFIX "${ARG_NAME}."
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ${properties}
     DISCOVERY_TIMEOUT 60)

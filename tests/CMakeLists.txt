@@ -2,4 +2,6 @@
 # Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared).
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(search)
+add_subdirectory(recognition)
 add_subdirectory(app)

@@ -1,0 +1,16 @@
+# Recognition front end: organized clouds, contexts (table planes), the cell octree and
+# displacement-based segmentation. PCL and OpenCV stay inside this folder.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus search kdtree segmentation
+             surface filters)
+
+add_library(cogrec_recognition
+  baseline_pipeline.cc
+  cloud_io.cc
+  contexts.cc
+  front_end.cc
+  octree.cc
+  segmentation.cc
+)
+target_link_libraries(cogrec_recognition PUBLIC cogrec_core PRIVATE ${PCL_LIBRARIES})
+target_include_directories(cogrec_recognition SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(cogrec_recognition PRIVATE ${PCL_DEFINITIONS})

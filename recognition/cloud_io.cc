@@ -1,0 +1,174 @@
+#include "recognition/cloud_io.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/io/pcd_io.h>
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+namespace {
+
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+
+const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const pcl::PCLPointField& field : cloud.fields) {
+    if (field.name == name) return &field;
+  }
+  return nullptr;
+}
+
+// Reads the file and checks that it is a 640 x 480 organized cloud.
+pcl::PCLPointCloud2 ReadOrganized(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError(path + ": no such file");
+  }
+  pcl::PCLPointCloud2 blob;
+  pcl::PCDReader reader;
+  // PCL prints its own parse errors to stderr; ours is the one line that matters.
+  if (reader.read(path, blob) < 0) {
+    throw InputError(path + ": not a readable PCD file");
+  }
+  const std::string needed = "; cogrec needs a 640 x 480 organized cloud";
+  if (blob.height <= 1) {
+    throw InputError(path + ": not organized (height " + std::to_string(blob.height) + ")" +
+                     needed);
+  }
+  if (blob.width != kWidth || blob.height != kHeight) {
+    throw InputError(path + ": is " + std::to_string(blob.width) + " x " +
+                     std::to_string(blob.height) + needed);
+  }
+  return blob;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> LoadPcdUintField(const std::string& path, const std::string& name) {
+  const pcl::PCLPointCloud2 blob = ReadOrganized(path);
+  const pcl::PCLPointField* field = FindField(blob, name);
+  if (field == nullptr) throw InputError(path + ": has no " + name + " field");
+  if (field->datatype != pcl::PCLPointField::UINT32) {
+    throw InputError(path + ": field " + name + " is not uint32");
+  }
+  std::vector<std::uint32_t> values(static_cast<std::size_t>(kWidth) * kHeight);
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) {
+      std::memcpy(&values[v * kWidth + u],
+                  blob.data.data() + static_cast<std::size_t>(v) * blob.row_step +
+                      static_cast<std::size_t>(u) * blob.point_step + field->offset,
+                  4);
+    }
+  }
+  return values;
+}
+
+OrganizedCloud LoadOrganizedPcd(const std::string& path) {
+  const pcl::PCLPointCloud2 blob = ReadOrganized(path);
+  const pcl::PCLPointField* fields[3] = {FindField(blob, "x"), FindField(blob, "y"),
+                                         FindField(blob, "z")};
+  for (int k = 0; k < 3; ++k) {
+    if (fields[k] == nullptr || fields[k]->datatype != pcl::PCLPointField::FLOAT32) {
+      throw InputError(path + ": has no float32 " + std::string(1, "xyz"[k]) + " field");
+    }
+  }
+  const pcl::PCLPointField* colour = FindField(blob, "rgb");
+  if (colour == nullptr) colour = FindField(blob, "rgba");
+  if (colour == nullptr) throw InputError(path + ": has no rgb or rgba field");
+  if (colour->datatype != pcl::PCLPointField::FLOAT32 &&
+      colour->datatype != pcl::PCLPointField::UINT32 &&
+      colour->datatype != pcl::PCLPointField::INT32) {
+    throw InputError(path + ": field " + colour->name + " is not a packed 4-byte colour");
+  }
+
+  OrganizedCloud cloud;
+  cloud.width = kWidth;
+  cloud.height = kHeight;
+  cloud.p_C.resize(cloud.size());
+  cloud.rgb.resize(3 * cloud.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < kHeight; ++v) {
+    const std::uint8_t* row = blob.data.data() + static_cast<std::size_t>(v) * blob.row_step;
+    for (int u = 0; u < kWidth; ++u) {
+      const std::uint8_t* point = row + static_cast<std::size_t>(u) * blob.point_step;
+      const int i = v * kWidth + u;
+      float xyz[3];
+      for (int k = 0; k < 3; ++k) std::memcpy(&xyz[k], point + fields[k]->offset, 4);
+      // Zero depth is the other common "no reading" mark; keep one convention.
+      if (!(std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2])) ||
+          xyz[2] <= 0.0f) {
+        cloud.p_C[i] = Eigen::Vector3f(nan, nan, nan);
+      } else {
+        cloud.p_C[i] = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+      }
+      std::uint32_t packed;
+      std::memcpy(&packed, point + colour->offset, 4);
+      cloud.rgb[3 * i + 0] = static_cast<std::uint8_t>((packed >> 16) & 0xff);
+      cloud.rgb[3 * i + 1] = static_cast<std::uint8_t>((packed >> 8) & 0xff);
+      cloud.rgb[3 * i + 2] = static_cast<std::uint8_t>(packed & 0xff);
+    }
+  }
+  return cloud;
+}
+
+CameraIntrinsics FitIntrinsics(const OrganizedCloud& cloud) {
+  // Two independent 1-D linear fits: u against x/z and v against y/z.
+  double n = 0, sa = 0, saa = 0, su = 0, sau = 0, sb = 0, sbb = 0, sv = 0, sbv = 0;
+  for (int v = 0; v < cloud.height; ++v) {
+    for (int u = 0; u < cloud.width; ++u) {
+      const int i = v * cloud.width + u;
+      if (!cloud.IsValid(i)) continue;
+      const Eigen::Vector3f& p = cloud.p_C[i];
+      const double a = p.x() / p.z(), b = p.y() / p.z();
+      n += 1;
+      sa += a, saa += a * a, su += u, sau += a * u;
+      sb += b, sbb += b * b, sv += v, sbv += b * v;
+    }
+  }
+  if (n < 100) {
+    throw InputError("organized cloud: only " + std::to_string(static_cast<int>(n)) +
+                     " valid points, too few to fit intrinsics (needs 100)");
+  }
+  CameraIntrinsics K;
+  K.width = cloud.width;
+  K.height = cloud.height;
+  K.fx = (n * sau - sa * su) / (n * saa - sa * sa);
+  K.cx = (su - K.fx * sa) / n;
+  K.fy = (n * sbv - sb * sv) / (n * sbb - sb * sb);
+  K.cy = (sv - K.fy * sb) / n;
+  return K;
+}
+
+OrganizedCloud CloudFromFrame(const RgbdFrame& frame) {
+  const CameraIntrinsics& K = frame.rgb_intrinsics;
+  const std::size_t n = static_cast<std::size_t>(K.width) * K.height;
+  if (frame.depth_registered_m.size() != n || frame.rgb.size() != 3 * n) {
+    throw InputError("RGB-D frame: depth has " + std::to_string(frame.depth_registered_m.size()) +
+                     " pixels and rgb " + std::to_string(frame.rgb.size() / 3) +
+                     ", rgb_intrinsics say " + std::to_string(K.width) + " x " +
+                     std::to_string(K.height));
+  }
+  OrganizedCloud cloud;
+  cloud.width = K.width;
+  cloud.height = K.height;
+  cloud.rgb = frame.rgb;
+  cloud.p_C.resize(n);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int v = 0; v < K.height; ++v) {
+    for (int u = 0; u < K.width; ++u) {
+      const int i = v * K.width + u;
+      const float z = frame.depth_registered_m[i];
+      cloud.p_C[i] = std::isfinite(z) && z > 0.0f
+                         ? K.Unproject(u, v, z).cast<float>()
+                         : Eigen::Vector3f(nan, nan, nan);
+    }
+  }
+  return cloud;
+}
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,37 @@
+#include "recognition/front_end.h"
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+
+bool FrontEndParams::IsValid(std::string* error) const {
+  std::string inner;
+  auto fail = [&](const char* part) {
+    if (error != nullptr) *error = std::string(part) + "." + inner;
+    return false;
+  };
+  if (!contexts.IsValid(&inner)) return fail("contexts");
+  if (!octree.IsValid(&inner)) return fail("octree");
+  if (!segmentation.IsValid(&inner)) return fail("segmentation");
+  return true;
+}
+
+std::vector<ContextSegments> RunFrontEnd(const OrganizedCloud& cloud,
+                                         const std::optional<RigidTransform>& X_WC,
+                                         const std::optional<CameraIntrinsics>& intrinsics,
+                                         const FrontEndParams& params) {
+  std::string error;
+  if (!params.IsValid(&error)) throw InputError("FrontEndParams: " + error);
+  std::vector<ContextSegments> out;
+  std::vector<Context> contexts = FindContexts(cloud, X_WC, params.contexts);
+  if (contexts.empty()) return out;
+  const CameraIntrinsics K = intrinsics ? *intrinsics : FitIntrinsics(cloud);
+  for (Context& context : contexts) {
+    Octree octree(cloud, context, params.octree);
+    std::vector<ObjectSegment> segments = SegmentOctree(octree, cloud, K, params.segmentation);
+    out.push_back({std::move(context), std::move(octree), std::move(segments)});
+  }
+  return out;
+}
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,224 @@
+#include "recognition/segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+namespace {
+
+class DisjointSets {
+ public:
+  explicit DisjointSets(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int Find(int a) {
+    while (parent_[a] != a) a = parent_[a] = parent_[parent_[a]];
+    return a;
+  }
+  void Join(int a, int b) {
+    a = Find(a), b = Find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// Whether the displacement between neighbouring cells a and b marks no boundary.
+bool Joinable(const Cell& a, const Cell& b, const SegmentationParams& params,
+              double cos_concave, double cos_convex, double sin_step) {
+  const Eigen::Vector3f step = a.mean_C - b.mean_C;
+  const float length = step.norm();
+  if (length <= 0.0f) return true;
+  const Eigen::Vector3f ray = (a.mean_C + b.mean_C).normalized();
+  // Step along the line of sight: |step x ray| / |step| is the sine of its angle to the ray.
+  if (step.cross(ray).norm() < sin_step * length) return false;
+  if (params.max_colour_distance > 0.0 &&
+      (a.mean_rgb - b.mean_rgb).norm() > params.max_colour_distance) {
+    return false;
+  }
+  // A cell without a normal (at a depth edge) would bridge anything: it joins by the small-piece
+  // merge instead.
+  if (a.normal_C.isZero() || b.normal_C.isZero()) return false;
+  const double cos_angle = a.normal_C.dot(b.normal_C);
+  const bool convex = (a.normal_C - b.normal_C).dot(step) > 0.0f;
+  return cos_angle >= (convex ? cos_convex : cos_concave);
+}
+
+// Whether the straight gap between a and b lies behind nearer measured surfaces.
+bool GapIsOccluded(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float step_m,
+                   const OrganizedCloud& cloud, const CameraIntrinsics& K, double margin_m) {
+  const Eigen::Vector3f gap = b - a;
+  const int steps = static_cast<int>(gap.norm() / step_m);
+  int hidden = 0;
+  for (int k = 1; k < steps; ++k) {
+    const Eigen::Vector3f q = a + gap * (static_cast<float>(k) / steps);
+    const Eigen::Vector2d uv = K.Project(q.cast<double>());
+    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
+    if (u < 0 || v < 0 || u >= cloud.width || v >= cloud.height) return false;
+    const int i = v * cloud.width + u;
+    // No reading says nothing either way.
+    if (!cloud.IsValid(i)) continue;
+    if (cloud.p_C[i].z() > q.z() - margin_m * std::max(1.0f, q.z() * q.z())) return false;
+    ++hidden;
+  }
+  return hidden > 0;
+}
+
+}  // namespace
+
+bool SegmentationParams::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (!(max_concave_angle_rad > 0.0 && max_concave_angle_rad <= 3.15)) {
+    return fail("max_concave_angle_rad: must be in (0, pi]");
+  }
+  if (!(max_convex_angle_rad > 0.0 && max_convex_angle_rad <= 3.15)) {
+    return fail("max_convex_angle_rad: must be in (0, pi]");
+  }
+  if (!(min_step_to_ray_angle_rad >= 0.0 && min_step_to_ray_angle_rad < 1.5)) {
+    return fail("min_step_to_ray_angle_rad: must be in [0, 1.5)");
+  }
+  if (!(max_colour_distance >= 0.0)) return fail("max_colour_distance: must be 0 (off) or more");
+  if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
+  if (merge_below_points < 0) return fail("merge_below_points: must be 0 (off) or more");
+  if (!(max_occluded_gap_m >= 0.0)) return fail("max_occluded_gap_m: must be 0 (off) or more");
+  if (!(occlusion_margin_m > 0.0)) return fail("occlusion_margin_m: must be positive");
+  return true;
+}
+
+std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCloud& cloud,
+                                         const CameraIntrinsics& intrinsics,
+                                         const SegmentationParams& params) {
+  std::string error;
+  if (!params.IsValid(&error)) throw InputError("SegmentationParams: " + error);
+  const int n = octree.cell_count();
+  const double cos_concave = std::cos(params.max_concave_angle_rad);
+  const double cos_convex = std::cos(params.max_convex_angle_rad);
+  const double sin_step = std::sin(params.min_step_to_ray_angle_rad);
+
+  // Region growing as union-find over the neighbour pairs; boundary pairs are kept for merging.
+  DisjointSets sets(n);
+  std::vector<std::pair<int, int>> boundaries;
+  for (int c = 0; c < n; ++c) {
+    octree.ForEachNeighbour(c, [&](int m) {
+      if (m <= c) return;
+      if (Joinable(octree.cell(c), octree.cell(m), params, cos_concave, cos_convex, sin_step)) {
+        sets.Join(c, m);
+      } else {
+        boundaries.emplace_back(c, m);
+      }
+    });
+  }
+  auto points_of = [&](std::vector<int>* points) {
+    points->assign(n, 0);
+    for (int c = 0; c < n; ++c) (*points)[sets.Find(c)] += octree.cell(c).point_count;
+  };
+  std::vector<int> points;
+  points_of(&points);
+
+  // Small pieces (noise, handles, fringes) join the segment they share the longest border with,
+  // smallest first.
+  if (params.merge_below_points > 0) {
+    for (bool merged = true; merged;) {
+      merged = false;
+      std::map<std::pair<int, int>, int> contact;
+      for (const auto& [a, b] : boundaries) {
+        const int ra = sets.Find(a), rb = sets.Find(b);
+        if (ra == rb) continue;
+        ++contact[{ra, rb}];
+        ++contact[{rb, ra}];
+      }
+      std::vector<int> small;
+      for (int c = 0; c < n; ++c) {
+        if (sets.Find(c) == c && points[c] < params.merge_below_points) small.push_back(c);
+      }
+      std::sort(small.begin(), small.end(), [&](int a, int b) { return points[a] < points[b]; });
+      for (int s : small) {
+        if (sets.Find(s) != s) continue;
+        int best = -1, best_contact = 0;
+        for (auto it = contact.lower_bound({s, -1}); it != contact.end() && it->first.first == s;
+             ++it) {
+          const int other = sets.Find(it->first.second);
+          if (other != s && it->second > best_contact) best = other, best_contact = it->second;
+        }
+        if (best < 0) continue;
+        sets.Join(s, best);
+        merged = true;
+      }
+      if (merged) points_of(&points);
+    }
+  }
+
+  // Parts of one object that a nearer one splits: the gap between them is hidden.
+  if (params.max_occluded_gap_m > 0.0) {
+    std::vector<int> roots;
+    std::vector<std::vector<int>> members(n);
+    for (int c = 0; c < n; ++c) {
+      const int r = sets.Find(c);
+      if (points[r] < params.min_segment_points) continue;
+      if (members[r].empty()) roots.push_back(r);
+      members[r].push_back(c);
+    }
+    // Nearest cells from at most kProbe cells a segment.
+    constexpr std::size_t kProbe = 200;
+    std::vector<std::vector<Eigen::Vector3f>> probes(roots.size());
+    for (std::size_t s = 0; s < roots.size(); ++s) {
+      const std::vector<int>& cells = members[roots[s]];
+      const std::size_t stride = (cells.size() + kProbe - 1) / kProbe;
+      for (std::size_t k = 0; k < cells.size(); k += stride) {
+        probes[s].push_back(octree.cell(cells[k]).mean_C);
+      }
+    }
+    const float cell = static_cast<float>(octree.params().cell_size_m);
+    const float max_gap2 = static_cast<float>(params.max_occluded_gap_m * params.max_occluded_gap_m);
+    std::vector<std::pair<int, int>> joins;
+    for (std::size_t a = 0; a < roots.size(); ++a) {
+      for (std::size_t b = a + 1; b < roots.size(); ++b) {
+        float best = max_gap2;
+        Eigen::Vector3f pa = Eigen::Vector3f::Zero(), pb = Eigen::Vector3f::Zero();
+        for (const Eigen::Vector3f& p : probes[a]) {
+          for (const Eigen::Vector3f& q : probes[b]) {
+            const float d2 = (p - q).squaredNorm();
+            if (d2 < best) best = d2, pa = p, pb = q;
+          }
+        }
+        if (best >= max_gap2) continue;
+        if (GapIsOccluded(pa, pb, cell, cloud, intrinsics, params.occlusion_margin_m)) {
+          joins.emplace_back(roots[a], roots[b]);
+        }
+      }
+    }
+    for (const auto& [a, b] : joins) sets.Join(a, b);
+    points_of(&points);
+  }
+
+  std::vector<int> root_segment(n, -1);
+  std::vector<ObjectSegment> segments;
+  for (int c = 0; c < n; ++c) {
+    const int r = sets.Find(c);
+    if (points[r] < params.min_segment_points) continue;
+    if (root_segment[r] < 0) {
+      root_segment[r] = static_cast<int>(segments.size());
+      segments.emplace_back();
+    }
+    ObjectSegment& segment = segments[root_segment[r]];
+    segment.cells.push_back(c);
+    for (int i : octree.CellPixels(c)) segment.pixels.push_back(i);
+    segment.point_count += octree.cell(c).point_count;
+    segment.centroid_C += octree.cell(c).point_count * octree.cell(c).mean_C.cast<double>();
+  }
+  for (ObjectSegment& segment : segments) segment.centroid_C /= segment.point_count;
+  std::stable_sort(segments.begin(), segments.end(),
+                   [](const ObjectSegment& a, const ObjectSegment& b) {
+                     return a.point_count > b.point_count;
+                   });
+  for (std::size_t k = 0; k < segments.size(); ++k) segments[k].id = static_cast<int>(k) + 1;
+  return segments;
+}
+
+}  // namespace cogrec::recognition

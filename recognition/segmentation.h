@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "recognition/octree.h"
+
+namespace cogrec::recognition {
+
+// Displacement-based segmentation of an octree into candidate objects (paper section 2.1).
+// Neighbouring cells join unless the displacement between them marks a boundary: a step along
+// the line of sight, a concave fold (where one object stands on or against another), or a sharp
+// change of colour.
+struct SegmentationParams {
+  // Neighbouring cells whose normals fold concavely by more than this are a boundary [rad].
+  double max_concave_angle_rad = 25.0 * 3.14159265358979 / 180.0;
+  // Convex folds sharper than this are a boundary too; a box's own edges fold by 90 degrees [rad].
+  double max_convex_angle_rad = 150.0 * 3.14159265358979 / 180.0;
+  // A step between neighbouring cells that runs closer to the line of sight than this angle is a
+  // depth discontinuity (one surface seen behind another), not a surface [rad].
+  double min_step_to_ray_angle_rad = 10.0 * 3.14159265358979 / 180.0;
+  // Cells whose mean colours differ by more than this (Euclidean RGB, 0..441) are a boundary;
+  // 0 turns the test off.
+  double max_colour_distance = 0.0;
+  // Segments with fewer points than this merge into the segment they touch most...
+  int merge_below_points = 600;
+  // ... and those still smaller than this afterwards are dropped as noise.
+  int min_segment_points = 300;
+  // Two segments join as parts of one occluded object when the straight gap between their
+  // nearest cells is shorter than this and lies entirely behind nearer surfaces [m]; 0 = off.
+  double max_occluded_gap_m = 0.4;
+  // A gap point counts as hidden when the measured surface at its pixel is nearer by this much
+  // at 1 m range (growing with the range squared) [m].
+  double occlusion_margin_m = 0.005;
+
+  bool IsValid(std::string* error) const;
+};
+
+// A candidate object. Camera optical frame C [m].
+struct ObjectSegment {
+  int id = 0;               // 1, 2, ... by decreasing point count
+  std::vector<int> cells;   // octree cell indices
+  std::vector<int> pixels;  // row-major pixel indices of its points
+  int point_count = 0;
+  Eigen::Vector3d centroid_C = Eigen::Vector3d::Zero();
+};
+
+// cloud and intrinsics: the frame the octree was built from, for the occlusion test. Throws
+// InputError when params are invalid; an empty result means nothing stands on the context.
+std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCloud& cloud,
+                                         const CameraIntrinsics& intrinsics,
+                                         const SegmentationParams& params = {});
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,104 @@
+#include "recognition/cloud_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string MessageOf(const std::string& path) {
+  try {
+    LoadOrganizedPcd(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// A binary PCD with float fields `fields` (all zero but z = 1) of width x height.
+fs::path WritePcd(const std::string& name, const std::string& fields, int width, int height) {
+  const fs::path path = fs::temp_directory_path() / ("cogrec_cloud_io_test_" + name + ".pcd");
+  int n_fields = 1;
+  for (char c : fields) n_fields += c == ' ';
+  std::ofstream out(path, std::ios::binary);
+  out << "VERSION 0.7\nFIELDS " << fields << "\nSIZE";
+  for (int k = 0; k < n_fields; ++k) out << " 4";
+  out << "\nTYPE";
+  for (int k = 0; k < n_fields; ++k) out << " F";
+  out << "\nCOUNT";
+  for (int k = 0; k < n_fields; ++k) out << " 1";
+  out << "\nWIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
+      << width * height << "\nDATA binary\n";
+  for (int i = 0; i < width * height; ++i) {
+    for (int k = 0; k < n_fields; ++k) {
+      const float value = k == 2 ? 1.0f : 0.0f;
+      out.write(reinterpret_cast<const char*>(&value), 4);
+    }
+  }
+  return path;
+}
+
+TEST(LoadOrganizedPcd, MissingFileIsOneLine) {
+  EXPECT_EQ(MessageOf("/nonexistent/cloud.pcd"), "/nonexistent/cloud.pcd: no such file");
+}
+
+TEST(LoadOrganizedPcd, UnorganizedCloudIsRejected) {
+  const fs::path path = WritePcd("unorganized", "x y z rgb", 100, 1);
+  EXPECT_EQ(MessageOf(path.string()),
+            path.string() +
+                ": not organized (height 1); cogrec needs a 640 x 480 organized cloud");
+  fs::remove(path);
+}
+
+TEST(LoadOrganizedPcd, WrongSizeIsRejected) {
+  const fs::path path = WritePcd("small", "x y z rgb", 320, 240);
+  EXPECT_EQ(MessageOf(path.string()),
+            path.string() + ": is 320 x 240; cogrec needs a 640 x 480 organized cloud");
+  fs::remove(path);
+}
+
+TEST(LoadOrganizedPcd, CloudWithoutColourIsRejected) {
+  const fs::path path = WritePcd("no_colour", "x y z", 640, 480);
+  EXPECT_EQ(MessageOf(path.string()), path.string() + ": has no rgb or rgba field");
+  fs::remove(path);
+}
+
+TEST(LoadOrganizedPcd, ReadsAnOrganizedXyzRgbCloud) {
+  const fs::path path = WritePcd("good", "x y z rgb", 640, 480);
+  const OrganizedCloud cloud = LoadOrganizedPcd(path.string());
+  EXPECT_EQ(cloud.width, 640);
+  EXPECT_EQ(cloud.height, 480);
+  EXPECT_TRUE(cloud.IsValid(0));
+  EXPECT_FLOAT_EQ(cloud.p_C[0].z(), 1.0f);
+  fs::remove(path);
+}
+
+TEST(CloudFromFrame, UnprojectsWithTheRgbIntrinsicsAndKeepsMissingDepth) {
+  RgbdFrame frame;
+  const int n = frame.rgb_intrinsics.width * frame.rgb_intrinsics.height;
+  frame.rgb.assign(3 * n, 7);
+  frame.depth_registered_m.assign(n, 2.0f);
+  frame.depth_registered_m[1] = std::nanf("");
+  frame.depth_registered_m[2] = 0.0f;
+  const OrganizedCloud cloud = CloudFromFrame(frame);
+  EXPECT_FALSE(cloud.IsValid(1));
+  EXPECT_FALSE(cloud.IsValid(2));
+  const CameraIntrinsics K = FitIntrinsics(cloud);
+  EXPECT_NEAR(K.fx, 525.0, 1e-3);
+  EXPECT_NEAR(K.fy, 525.0, 1e-3);
+  EXPECT_NEAR(K.cx, 319.5, 1e-3);
+  EXPECT_NEAR(K.cy, 239.5, 1e-3);
+  frame.rgb.resize(3);
+  EXPECT_THROW(CloudFromFrame(frame), InputError);
+}
+
+}  // namespace
+}  // namespace cogrec::recognition
