@@ -129,7 +129,8 @@ struct Renderer::Impl {
   std::vector<RenderInstance> instances;
   std::vector<LightConfig> lights;
   double ambient = 0.15;
-  std::vector<float> depth_scratch;
+  std::vector<float> depth_scratch;  // read-back buffers kept from frame to frame
+  std::vector<float> rgba_scratch;
   std::vector<std::pair<double, std::size_t>> draw_order;
 
   const GladGLContext& gl() const { return context->gl(); }
@@ -423,12 +424,12 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   images->width = r.width;
   images->height = r.height;
   if (request.color) {
-    std::vector<float> rgba(pixels * 4);
+    r.rgba_scratch.resize(pixels * 4);
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.ReadPixels(0, 0, r.width, r.height, GL_RGBA, GL_FLOAT, rgba.data());
+    gl.ReadPixels(0, 0, r.width, r.height, GL_RGBA, GL_FLOAT, r.rgba_scratch.data());
     images->radiance_rgb.resize(pixels * 3);
     for (std::size_t i = 0; i < pixels; ++i) {
-      std::memcpy(&images->radiance_rgb[3 * i], &rgba[4 * i], 3 * sizeof(float));
+      std::memcpy(&images->radiance_rgb[3 * i], &r.rgba_scratch[4 * i], 3 * sizeof(float));
     }
   } else {
     images->radiance_rgb.clear();
