@@ -50,6 +50,9 @@ struct SceneObservation {
   std::vector<ObservedObject> objects;
   // Background cells that border an occluding foreground (paper Fig. 3), cell centres in W.
   std::vector<Eigen::Vector3d> occlusion_boundary_cells_W;
+  // Floor-level obstacles seen in the depth frame (anything between a few centimetres above the
+  // floor and the robot's height), one point per occupied 5 cm floor cell, (x, y) in W.
+  std::vector<Eigen::Vector2d> floor_obstacles_xy_W;
   // Illumination level measured from the frame, 0 (dark) .. 1 (well lit).
   double illumination = 1.0;
 };

@@ -7,6 +7,7 @@ add_library(cogrec_recognition
   baseline_pipeline.cc
   cloud_io.cc
   contexts.cc
+  floor_obstacles.cc
   front_end.cc
   octree.cc
   segmentation.cc

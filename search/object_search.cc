@@ -111,6 +111,10 @@ LookSummary ObjectSearch::Update(const Action& action, const SceneObservation& o
   COGREC_CHECK(!space_.empty(), "ObjectSearch::Update: no search space");
   registry_.Register(observation.objects);
   RebuildOcclusion();
+  if (!observation.floor_obstacles_xy_W.empty()) {
+    grid_.AddObstaclePoints(observation.floor_obstacles_xy_W);
+    RebuildActions();
+  }
   light_ = std::clamp(observation.illumination, 0.0, 1.0);
   const std::vector<double> d = DetectionProbabilities(space_, occlusion_.get(), detection_,
                                                        algorithm_, light_, camera_,

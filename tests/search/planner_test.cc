@@ -275,3 +275,29 @@ TEST(SearchParamsTest, LoadsAndRejectsUnknownKeysAndNames) {
 
 }  // namespace
 }  // namespace cogrec::search
+
+namespace cogrec::search {
+namespace {
+
+// Item 9: floor obstacles reported with a look are avoided from then on.
+TEST(SearchFloorObstacles, ALookWithFloorObstaclesRemovesStandingCellsAroundThem) {
+  ObjectSearch search(PaperRoom(), kTarget, CameraModel{}, Provisional(), SearchParams{}, kCorner);
+  const PlanResult plan = search.PlanNextPose();
+  ASSERT_EQ(plan.status, PlanStatus::kPoseFound);
+  // A bin on the floor right where the planner wanted to stand.
+  const Eigen::Vector2d bin(plan.action.base.x_m, plan.action.base.y_m);
+  SceneObservation look = SynthesizeObservation(PaperRoom(), SlotBoxes(), CameraModel{}, plan.X_WC);
+  for (double dx : {-0.05, 0.0, 0.05}) {
+    for (double dy : {-0.05, 0.0, 0.05}) {
+      look.floor_obstacles_xy_W.push_back(bin + Eigen::Vector2d(dx, dy));
+    }
+  }
+  search.Update(plan.action, look);
+  for (const ActionSpace::Cell& cell : search.actions().cells()) {
+    EXPECT_GT((cell.xy_W - bin).norm(), CameraModel{}.base_radius_m)
+        << "standing cell at " << cell.xy_W.transpose() << " overlaps the reported obstacle";
+  }
+}
+
+}  // namespace
+}  // namespace cogrec::search
