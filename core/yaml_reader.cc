@@ -178,6 +178,23 @@ std::vector<double> YamlReader::Numbers(const std::string& key, std::size_t coun
   return Has(key) ? Numbers(key, count, positive) : fallback;
 }
 
+std::vector<double> YamlReader::NumberList(const std::string& key,
+                                           const std::vector<double>& fallback) const {
+  YAML::Node value = Get(key);
+  if (!value) return fallback;
+  const std::string rule = "must be a non-empty list of numbers, got " + YamlOneLine(value);
+  if (!value.IsSequence() || value.size() == 0) Fail(key, rule);
+  std::vector<double> numbers;
+  for (const auto& item : value) {
+    double number = 0.0;
+    if (!item.IsScalar() || !YAML::convert<double>::decode(item, number) || !std::isfinite(number)) {
+      Fail(key, rule);
+    }
+    numbers.push_back(number);
+  }
+  return numbers;
+}
+
 std::string YamlReader::ExistingPath(const std::string& key) const {
   const std::string relative = String(key);
   namespace fs = std::filesystem;

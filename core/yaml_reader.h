@@ -43,6 +43,8 @@ class YamlReader {
                               bool positive = false) const;
   std::vector<double> Numbers(const std::string& key, std::size_t count,
                               const std::vector<double>& fallback, bool positive = false) const;
+  // A non-empty list of numbers of any length; `fallback` when the key is absent.
+  std::vector<double> NumberList(const std::string& key, const std::vector<double>& fallback) const;
   // A path relative to this file's folder, resolved; must exist.
   std::string ExistingPath(const std::string& key) const;
 

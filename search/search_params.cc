@@ -2,30 +2,15 @@
 
 #include <cmath>
 
-#include <yaml-cpp/yaml.h>
-
 #include "core/input_error.h"
 #include "core/yaml_reader.h"
 
 namespace cogrec::search {
 namespace {
 
-std::vector<double> DegreeList(const YAML::Node& map, const YamlReader& reader,
-                               const std::string& key, const std::vector<double>& fallback_rad) {
-  if (!reader.Has(key)) return fallback_rad;
-  const YAML::Node node = map[key];
-  std::vector<double> out;
-  if (!node.IsSequence() || node.size() == 0) {
-    reader.Fail(key, "must be a non-empty list of degrees, got " + YamlOneLine(node));
-  }
-  for (const auto& item : node) {
-    double value = 0.0;
-    if (!item.IsScalar() || !YAML::convert<double>::decode(item, value) || !std::isfinite(value)) {
-      reader.Fail(key, "must be a non-empty list of degrees, got " + YamlOneLine(node));
-    }
-    out.push_back(value * M_PI / 180.0);
-  }
-  return out;
+std::vector<double> DegreesToRadians(std::vector<double> degrees) {
+  for (double& angle : degrees) angle *= M_PI / 180.0;
+  return degrees;
 }
 
 }  // namespace
@@ -74,8 +59,10 @@ bool SearchParams::IsValid(std::string* error) const {
 }
 
 SearchParams LoadSearchParams(const std::string& path) {
-  const YamlReader top = YamlReader::LoadFile(path);
-  const YAML::Node root = YAML::LoadFile(path);
+  return ReadSearchParams(YamlReader::LoadFile(path));
+}
+
+SearchParams ReadSearchParams(const YamlReader& top) {
   SearchParams params;
   params.planner = top.Choice("planner", PlannerNames(), params.planner);
   params.algorithm = top.String("algorithm", params.algorithm);
@@ -90,11 +77,12 @@ SearchParams LoadSearchParams(const std::string& path) {
   const YamlReader actions = top.OptionalMap("action_space");
   params.action_space.cell_size_m =
       actions.PositiveNumber("cell_size_m", params.action_space.cell_size_m);
-  const YAML::Node actions_node = root["action_space"];
-  params.action_space.pans_rad =
-      DegreeList(actions_node, actions, "pans_deg", params.action_space.pans_rad);
-  params.action_space.tilts_rad =
-      DegreeList(actions_node, actions, "tilts_deg", params.action_space.tilts_rad);
+  if (actions.Has("pans_deg")) {
+    params.action_space.pans_rad = DegreesToRadians(actions.NumberList("pans_deg", {}));
+  }
+  if (actions.Has("tilts_deg")) {
+    params.action_space.tilts_rad = DegreesToRadians(actions.NumberList("tilts_deg", {}));
+  }
   actions.Finish();
 
   const YamlReader occlusion = top.OptionalMap("occlusion");
@@ -132,7 +120,9 @@ SearchParams LoadSearchParams(const std::string& path) {
   top.Finish();
 
   std::string error;
-  if (!params.IsValid(&error)) throw InputError(path + ": " + error);
+  if (!params.IsValid(&error)) {
+    throw InputError((top.key_path().empty() ? top.file() : top.Where()) + ": " + error);
+  }
   return params;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/yaml_reader.h"
 #include "search/action_space.h"
 #include "search/occlusion.h"
 #include "search/search_space.h"
@@ -59,5 +60,7 @@ struct SearchParams {
 // degrees (pans_deg, tilts_deg). Throws InputError "file: key.path: rule" for unknown keys, an
 // unknown planner name (listing the valid ones) or a value out of range.
 SearchParams LoadSearchParams(const std::string& path);
+// The same from a mapping inside another file (a scenario's `planner:` section).
+SearchParams ReadSearchParams(const YamlReader& reader);
 
 }  // namespace cogrec::search
