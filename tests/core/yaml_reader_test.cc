@@ -177,5 +177,15 @@ TEST_F(YamlReaderTest, ExistingPathTakesAbsolutePaths) {
   EXPECT_EQ(r.ExistingPath("mesh"), mesh);
 }
 
+TEST_F(YamlReaderTest, NumberListTakesAnyLengthAndRejectsTheRest) {
+  const YamlReader reader = Load("pans: [0, 45, 90.5]\nempty: []\nwords: [a, 1]\n");
+  EXPECT_EQ(reader.NumberList("pans", {}), (std::vector<double>{0, 45, 90.5}));
+  EXPECT_EQ(reader.NumberList("absent", {7.0}), (std::vector<double>{7.0}));
+  EXPECT_EQ(ErrorOf([&] { reader.NumberList("empty", {}); }),
+            File() + ": empty: must be a non-empty list of numbers, got []");
+  EXPECT_EQ(ErrorOf([&] { reader.NumberList("words", {}); }),
+            File() + ": words: must be a non-empty list of numbers, got [a, 1]");
+}
+
 }  // namespace
 }  // namespace cogrec
