@@ -36,6 +36,7 @@ add_subdirectory(frame_io)
 add_subdirectory(sim)
 add_subdirectory(search)
 add_subdirectory(recognition)
+add_subdirectory(errand)
 add_subdirectory(models)
 add_subdirectory(app)
 

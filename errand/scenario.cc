@@ -1,0 +1,38 @@
+#include "errand/scenario.h"
+
+#include <filesystem>
+
+#include "core/input_error.h"
+#include "core/yaml_reader.h"
+#include "sim/catalogue.h"
+
+namespace cogrec::errand {
+
+Scenario LoadScenario(const std::string& path) {
+  const YamlReader top = YamlReader::LoadFile(path);
+  Scenario scenario;
+  scenario.file = path;
+  scenario.name = top.String("name", std::filesystem::path(path).stem().string());
+  scenario.world = sim::LoadWorldConfig(top.ExistingPath("world"));
+  scenario.target = top.String("target");
+  scenario.light_scale = top.NonNegativeNumber("light_scale", 1.0);
+  const int seed = top.Integer("seed", static_cast<int>(scenario.world.seed));
+  if (seed < 0) top.Fail("seed", "must be zero or positive");
+  scenario.seed = static_cast<unsigned>(seed);
+  scenario.search = search::ReadSearchParams(top.OptionalMap("search"));
+  top.Finish();
+
+  // The target must be an object the bench and the recognizer know.
+  const sim::Catalogue catalogue = sim::LoadCatalogue(scenario.world.catalogue_path);
+  catalogue.Get(scenario.target, top.Where("target"));
+  for (const sim::ObjectConfig& object : scenario.world.objects) {
+    scenario.target_in_world = scenario.target_in_world || object.model == scenario.target;
+  }
+
+  scenario.world.seed = scenario.seed;
+  scenario.world.ambient *= scenario.light_scale;
+  for (sim::LightConfig& light : scenario.world.lights) light.intensity *= scenario.light_scale;
+  return scenario;
+}
+
+}  // namespace cogrec::errand

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "search/search_params.h"
+#include "sim/world_config.h"
+
+namespace cogrec::errand {
+
+// One errand run: the world, what to fetch, how to search and the budget (docs/scenarios.md).
+struct Scenario {
+  std::string file;
+  std::string name;         // the file's stem unless given
+  sim::WorldConfig world;   // loaded and validated, with light_scale and seed applied
+  std::string target;       // a catalogue model; it need not be in the world (a "cup absent" run)
+  bool target_in_world = false;
+  double light_scale = 1.0;  // multiplies every light of the world and its ambient level
+  unsigned seed = 1;
+  search::SearchParams search;  // planner, its params and the stop rules (max_poses = budget)
+};
+
+// Loads and validates a scenario and the world it names. Throws InputError naming the file, the
+// key and the rule (unknown key, unknown target or planner, missing world file, ...) before
+// anything is simulated or rendered.
+Scenario LoadScenario(const std::string& path);
+
+}  // namespace cogrec::errand

@@ -1,0 +1,8 @@
+# The cup on the near side of the table, in plain view from the start corner: found at the first
+# pose. Schema: docs/scenarios.md.
+world: ../worlds/cup_in_plain_view.yaml
+target: yellow_cup
+seed: 7
+search:
+  planner: proposed
+  stop: {max_poses: 5}

@@ -1,0 +1,1 @@
+cogrec_add_test(NAME scenario_test SOURCES scenario_test.cc LIBS cogrec_errand)
