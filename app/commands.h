@@ -11,5 +11,6 @@ namespace cogrec::app {
 using Action = std::function<int()>;
 
 Action AddRenderCommand(CLI::App* parent);
+Action AddRecognizeCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand(
       "render", "Render one Kinect frame of a world from a robot pose and write it to a directory");
   actions[render] = cogrec::app::AddRenderCommand(render);
+  CLI::App* recognize = app.add_subcommand(
+      "recognize",
+      "Recognize the objects of a frame or an organized PCD and write what the search gets");
+  actions[recognize] = cogrec::app::AddRecognizeCommand(recognize);
 
   try {
     app.parse(argc, argv);

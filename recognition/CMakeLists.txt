@@ -9,9 +9,20 @@ add_library(cogrec_recognition
   contexts.cc
   floor_obstacles.cc
   front_end.cc
+  fusion.cc
+  geometric_features.cc
+  colour_features.cc
+  sift_features.cc
+  feature_models.cc
+  model_training.cc
+  occlusion_boundary.cc
+  recognizer.cc
+  scene_builder.cc
   octree.cc
   segmentation.cc
 )
 target_link_libraries(cogrec_recognition PUBLIC cogrec_core PRIVATE ${PCL_LIBRARIES})
 target_include_directories(cogrec_recognition SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(cogrec_recognition PRIVATE ${PCL_DEFINITIONS})
+# Colour clustering and SIFT (OpenCV) and the object model files (JSON).
+target_link_libraries(cogrec_recognition PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

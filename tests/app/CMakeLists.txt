@@ -2,3 +2,6 @@ cogrec_add_test(NAME cli_test SOURCES cli_test.cc
   LIBS cogrec_frame_io ${OpenCV_LIBS} pcl_common pcl_io LABELS slow)
 target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR} ${PCL_INCLUDE_DIRS})
 add_dependencies(cli_test cogrec)
+cogrec_add_test(NAME recognize_cli_test SOURCES recognize_cli_test.cc
+  LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
+add_dependencies(recognize_cli_test cogrec)

@@ -3,3 +3,9 @@ cogrec_add_test(NAME segmentation_test SOURCES segmentation_test.cc LIBS cogrec_
 cogrec_add_test(NAME mosd_test SOURCES mosd_test.cc LIBS cogrec_recognition LABELS real_data)
 cogrec_add_test(NAME floor_obstacles_test SOURCES floor_obstacles_test.cc
   LIBS cogrec_recognition cogrec_sim LABELS slow)
+cogrec_add_test(NAME occlusion_boundary_test SOURCES occlusion_boundary_test.cc
+  LIBS cogrec_recognition)
+cogrec_add_test(NAME scene_builder_test SOURCES scene_builder_test.cc LIBS cogrec_recognition)
+cogrec_add_test(NAME fusion_test SOURCES fusion_test.cc LIBS cogrec_recognition)
+cogrec_add_test(NAME features_test SOURCES features_test.cc LIBS cogrec_recognition)
+cogrec_add_test(NAME model_training_test SOURCES model_training_test.cc LIBS cogrec_recognition)

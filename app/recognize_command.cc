@@ -1,0 +1,333 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/commands.h"
+#include "core/input_error.h"
+#include "frame_io/frame_dir.h"
+#include "recognition/cloud_io.h"
+#include "recognition/recognizer.h"
+
+namespace cogrec::app {
+namespace {
+
+namespace fs = std::filesystem;
+using recognition::Feature;
+using recognition::ImageSide;
+using recognition::Layer;
+using Clock = std::chrono::steady_clock;
+
+constexpr char kModelsNote[] =
+    "the object models are not trained yet: geometric features, colour clusters, SIFT keypoints, "
+    "likelihoods, best_match and posteriors are null";
+
+struct RecognizeFlags {
+  std::string frame;
+  std::string cloud;
+  std::string target;
+  std::string models;
+  std::string out;
+};
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json Vec(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+// The input, read: the cloud and what is known of the camera.
+struct Input {
+  recognition::OrganizedCloud cloud;
+  std::optional<RigidTransform> X_WC;
+  std::optional<CameraIntrinsics> intrinsics;
+  nlohmann::json description;
+};
+
+Input ReadInput(const RecognizeFlags& flags) {
+  Input input;
+  if (!flags.frame.empty()) {
+    const RgbdFrame frame = ReadFrameDir(flags.frame);
+    input.cloud = recognition::CloudFromFrame(frame);
+    input.X_WC = frame.X_WC;
+    input.intrinsics = frame.rgb_intrinsics;
+    input.description = {{"frame", flags.frame}};
+  } else {
+    input.cloud = recognition::LoadOrganizedPcd(flags.cloud);
+    input.description = {{"cloud", flags.cloud}};
+  }
+  return input;
+}
+
+void CheckFlags(const RecognizeFlags& flags) {
+  if (flags.frame.empty() == flags.cloud.empty()) {
+    throw InputError("recognize: give exactly one of --frame DIR or --cloud FILE.pcd");
+  }
+  if (!flags.models.empty() && !fs::is_regular_file(flags.models)) {
+    throw InputError("--models " + flags.models + ": no such file");
+  }
+  const fs::path out(flags.out);
+  if (fs::exists(out) && !(fs::is_directory(out) && (fs::is_empty(out) ||
+                                                     fs::exists(out / "recognition.json")))) {
+    throw InputError(flags.out +
+                     ": exists and is not a recognition output directory; choose another --out");
+  }
+}
+
+nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
+                          const recognition::RecognizedObject& object,
+                          const std::map<std::pair<int, int>, int>& object_of_segment,
+                          bool with_target) {
+  const ObservedObject& observed = result.observation.objects[object.id - 1];
+  const recognition::ContextSegments& context = result.front_end[object.context_index];
+  const recognition::ObjectSegment& segment = context.segments[object.segment_index];
+  const RigidTransform& X_WC = result.observation.X_WC;
+  const recognition::OcclusionSummary& s = object.occlusion.summary;
+
+  nlohmann::json cells = nlohmann::json::array();
+  for (const recognition::OcclusionBoundaryCell& cell : object.occlusion.cells) {
+    const auto occluder = object_of_segment.find({object.context_index, cell.occluder_segment_id});
+    cells.push_back({{"p_W", Vec(X_WC * cell.p_C)},
+                     {"side", recognition::ToString(cell.side)},
+                     {"layer", recognition::ToString(cell.layer)},
+                     {"d1_m", cell.d1_m},
+                     {"d2_m", cell.d2_m},
+                     {"occluder_id", occluder == object_of_segment.end()
+                                         ? nlohmann::json(nullptr)
+                                         : nlohmann::json(occluder->second)}});
+  }
+  nlohmann::json sides, layers, confidence;
+  for (int k = 0; k < recognition::kImageSideCount; ++k) {
+    sides[std::string(recognition::ToString(static_cast<ImageSide>(k)))] = s.side_fraction[k];
+  }
+  for (int k = 0; k < recognition::kLayerCount; ++k) {
+    layers[std::string(recognition::ToString(static_cast<Layer>(k)))] = s.layer_fraction[k];
+  }
+  for (int f = 0; f < recognition::kFeatureCount; ++f) {
+    confidence[std::string(recognition::ToString(static_cast<Feature>(f)))] =
+        object.confidence[f];
+  }
+  nlohmann::json j = {
+      {"id", object.id},
+      {"context_id", observed.context_id},
+      {"point_count", observed.point_count},
+      {"centroid_C", Vec(segment.centroid_C)},
+      {"centroid_W", Vec(X_WC * segment.centroid_C)},
+      {"box",
+       {{"center_W", Vec(observed.center_W)},
+        {"width_m", observed.width_m},
+        {"depth_m", observed.depth_m},
+        {"height_m", observed.height_m},
+        {"yaw_rad", observed.yaw_rad}}},
+      // HOOK(features): the nine geometric numbers, colour clusters and SIFT keypoint count.
+      {"geometric_features", nullptr},
+      {"colour_clusters", nullptr},
+      {"sift_keypoint_count", nullptr},
+      {"occlusion",
+       {{"occluded", observed.occluded},
+        {"boundary_cell_count", s.boundary_cell_count},
+        {"silhouette_cell_count", s.silhouette_cell_count},
+        {"occluded_fraction", s.occluded_fraction},
+        {"side_fraction", sides},
+        {"layer_fraction", layers},
+        {"top_occluded", s.top_occluded},
+        {"bottom_occluded", s.bottom_occluded},
+        {"cells", cells}}},
+      {"feature_confidence", confidence},
+      // HOOK(fusion): per-feature likelihoods (scaled by feature_confidence) and posteriors.
+      {"feature_likelihoods", nullptr},
+      {"best_match", nullptr},
+      {"best_posterior", nullptr},
+  };
+  if (with_target) j["target_posterior"] = nullptr;
+  return j;
+}
+
+nlohmann::json RecognitionJson(const RecognizeFlags& flags, const Input& input,
+                               const recognition::RecognitionResult& result) {
+  const SceneObservation& observation = result.observation;
+  nlohmann::json j;
+  j["input"] = input.description;
+  j["world_frame"] = result.world_known ? "world" : "camera_levelled";
+  j["world_frame_note"] =
+      result.world_known
+          ? "W is the world frame of the frame's X_WC"
+          : "no camera pose: W is the camera's frame levelled by the first context: origin below "
+            "the camera on the table plane, z up along the table normal, x along the camera's x "
+            "projected on the table";
+  j["X_WC"] = TransformToJson(observation.X_WC);
+  const CameraIntrinsics& K = observation.intrinsics;
+  j["intrinsics"] = {{"width", K.width}, {"height", K.height}, {"fx", K.fx},
+                     {"fy", K.fy},       {"cx", K.cx},         {"cy", K.cy},
+                     {"fitted", !input.intrinsics.has_value()}};
+  j["illumination"] = observation.illumination;
+  j["target"] = flags.target.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.target);
+  j["models"] = flags.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.models);
+  j["note"] = kModelsNote;
+
+  nlohmann::json contexts = nlohmann::json::array();
+  for (const ContextObservation& context : observation.contexts) {
+    nlohmann::json hull = nlohmann::json::array(), seen = nlohmann::json::array();
+    for (const Eigen::Vector2d& p : context.hull_xy_W) hull.push_back(Vec(p));
+    for (const Eigen::Vector2d& p : context.seen_surface_xy_W) seen.push_back(Vec(p));
+    contexts.push_back({{"id", context.id},
+                        {"normal_W", Vec(context.normal_W)},
+                        {"offset_m", context.offset_m},
+                        {"height_m", context.height_m},
+                        {"hull_xy_W", hull},
+                        {"seen_surface_xy_W", seen}});
+  }
+  j["contexts"] = contexts;
+
+  std::map<std::pair<int, int>, int> object_of_segment;
+  for (const recognition::RecognizedObject& object : result.objects) {
+    const int segment_id =
+        result.front_end[object.context_index].segments[object.segment_index].id;
+    object_of_segment[{object.context_index, segment_id}] = object.id;
+  }
+  nlohmann::json objects = nlohmann::json::array();
+  for (const recognition::RecognizedObject& object : result.objects) {
+    objects.push_back(ObjectJson(result, object, object_of_segment, !flags.target.empty()));
+  }
+  j["objects"] = objects;
+  nlohmann::json boundary = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : observation.occlusion_boundary_cells_W) boundary.push_back(Vec(p));
+  j["occlusion_boundary_cells_W"] = boundary;
+  return j;
+}
+
+void WriteImage(const fs::path& path, const cv::Mat& image) {
+  if (!cv::imwrite(path.string(), image)) throw InputError(path.string() + ": cannot write");
+}
+
+// RGB with each object tinted and outlined in its own colour, its id at its centroid, and its
+// occlusion boundary cells as red rings.
+cv::Mat DrawPreview(const recognition::OrganizedCloud& cloud,
+                    const recognition::RecognitionResult& result) {
+  const int W = cloud.width, H = cloud.height;
+  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(cloud.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  auto colour_of = [](int k) {
+    static const cv::Vec3b kPalette[] = {{255, 160, 0},  {0, 220, 0},    {255, 0, 200},
+                                         {0, 200, 255},  {255, 255, 0},  {120, 80, 255},
+                                         {0, 128, 255},  {200, 255, 120}};
+    return kPalette[(k - 1) % 8];
+  };
+  const std::vector<std::uint16_t>& seg = result.segments_image;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const int k = seg[v * W + u];
+      if (k == 0) continue;
+      const bool edge = u == 0 || v == 0 || u == W - 1 || v == H - 1 || seg[v * W + u - 1] != k ||
+                        seg[v * W + u + 1] != k || seg[(v - 1) * W + u] != k ||
+                        seg[(v + 1) * W + u] != k;
+      cv::Vec3b& p = bgr.at<cv::Vec3b>(v, u);
+      const cv::Vec3b c = colour_of(k);
+      for (int ch = 0; ch < 3; ++ch) p[ch] = edge ? c[ch] : static_cast<std::uint8_t>((p[ch] + c[ch]) / 2);
+    }
+  }
+  const CameraIntrinsics& K = result.observation.intrinsics;
+  for (const recognition::RecognizedObject& object : result.objects) {
+    const recognition::ContextSegments& context = result.front_end[object.context_index];
+    for (const recognition::OcclusionBoundaryCell& cell : object.occlusion.cells) {
+      const Eigen::Vector2d uv = K.Project(cell.p_C);
+      cv::circle(bgr, cv::Point(std::lround(uv.x()), std::lround(uv.y())), 2,
+                 cv::Scalar(0, 0, 255), 1);
+    }
+    const Eigen::Vector3d& centroid = context.segments[object.segment_index].centroid_C;
+    if (centroid.z() > 0.0) {
+      const Eigen::Vector2d uv = K.Project(centroid);
+      cv::putText(bgr, std::to_string(object.id), cv::Point(std::lround(uv.x()), std::lround(uv.y())),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(255, 255, 255), 2);
+    }
+  }
+  return bgr;
+}
+
+int RunRecognize(const RecognizeFlags& flags) {
+  CheckFlags(flags);
+  const auto read_start = Clock::now();
+  const Input input = ReadInput(flags);
+  const double read_ms = MsSince(read_start);
+  const recognition::Recognizer recognizer;
+  const recognition::RecognitionResult result =
+      recognizer.Recognize(input.cloud, input.X_WC, input.intrinsics);
+
+  const auto write_start = Clock::now();
+  nlohmann::json json = RecognitionJson(flags, input, result);
+  nlohmann::json timings;
+  timings["read"] = read_ms;
+  double total = 0.0;
+  for (const recognition::StageTiming& t : result.timings) timings[t.stage] = t.ms, total += t.ms;
+  timings["recognition_total"] = total;
+
+  const fs::path target(flags.out);
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  const fs::path staging =
+      parent / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  try {
+    cv::Mat segments(input.cloud.height, input.cloud.width, CV_16UC1,
+                     const_cast<std::uint16_t*>(result.segments_image.data()));
+    WriteImage(staging / "segments.png", segments);
+    WriteImage(staging / "segments_preview.png", DrawPreview(input.cloud, result));
+    timings["write"] = MsSince(write_start);
+    json["timings_ms"] = timings;
+    std::ofstream out(staging / "recognition.json");
+    out << json.dump(2) << "\n";
+    out.close();
+    if (!out) throw InputError((staging / "recognition.json").string() + ": cannot write");
+    if (fs::exists(target)) fs::remove_all(target);
+    fs::rename(staging, target);
+  } catch (...) {
+    fs::remove_all(staging);
+    throw;
+  }
+  int occluded = 0;
+  for (const ObservedObject& object : result.observation.objects) occluded += object.occluded;
+  std::printf("wrote %s (%zu contexts, %zu objects, %d occluded; recognition %.1f ms)\n",
+              flags.out.c_str(), result.observation.contexts.size(),
+              result.observation.objects.size(), occluded, total);
+  return 0;
+}
+
+}  // namespace
+
+Action AddRecognizeCommand(CLI::App* recognize) {
+  auto flags = std::make_shared<RecognizeFlags>();
+  CLI::Option* frame = recognize->add_option("--frame", flags->frame,
+                                             "Frame directory written by `cogrec render`");
+  CLI::Option* cloud = recognize->add_option(
+      "--cloud", flags->cloud,
+      "Organized PCD (x y z and rgb or rgba, camera optical frame), e.g. a Kinect capture");
+  frame->excludes(cloud);
+  recognize->add_option("--target", flags->target, "Name of the searched catalogue object");
+  recognize->add_option("--models", flags->models, "Trained object models file");
+  recognize->add_option("--out", flags->out, "Output directory (written whole or not at all)")
+      ->required();
+  recognize->footer(
+      "Writes DIR/recognition.json (contexts and objects in W, occlusion boundary cells, feature "
+      "confidences, timings per stage in ms), DIR/segments.png (16-bit, 0 = no object, k = "
+      "object k of the json) and DIR/segments_preview.png (RGB with the objects outlined and "
+      "their occlusion boundary cells as red rings). Without a camera pose (--cloud), W is the "
+      "camera frame levelled by the table.");
+  return [flags] { return RunRecognize(*flags); };
+}
+
+}  // namespace cogrec::app

@@ -1,0 +1,307 @@
+#include "recognition/feature_models.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr const char* kFormat = "cogrec_object_models";
+constexpr int kVersion = 1;
+constexpr int kHueIndex = 0;
+constexpr int kOrientationIndex = 3;
+
+double Floored(double likelihood) { return std::clamp(likelihood, kLikelihoodFloor, 1.0); }
+
+// a - b wrapped to [-period / 2, period / 2].
+double WrappedDifference(double a, double b, double period) {
+  return std::remainder(a - b, period);
+}
+
+double ClusterSquaredDistance(const ColourCluster& measured, const ColourCluster& reference,
+                              const std::array<double, ColourCluster::kCount>& sigmas) {
+  const std::array<double, ColourCluster::kCount> m = measured.AsArray();
+  const std::array<double, ColourCluster::kCount> r = reference.AsArray();
+  const bool achromatic = measured.achromatic && reference.achromatic;
+  double d2 = 0.0;
+  for (int k = 0; k < ColourCluster::kCount; ++k) {
+    double difference = m[k] - r[k];
+    if (k == kHueIndex || k == kOrientationIndex) {
+      if (achromatic) continue;
+      difference =
+          WrappedDifference(m[k], r[k], k == kHueIndex ? 2.0 * std::numbers::pi : std::numbers::pi);
+    }
+    d2 += difference * difference / (sigmas[k] * sigmas[k]);
+  }
+  return d2;
+}
+
+cv::Mat AsCvMat(const SiftDescriptors& descriptors) {
+  // cv::Mat does not write through a const pointer; the descriptors are only read.
+  return cv::Mat(static_cast<int>(descriptors.rows()), 128, CV_32F,
+                 const_cast<float*>(descriptors.data()));
+}
+
+// Strict JSON reading: every error names the file and the key path.
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void Fail(const std::string& where, const std::string& rule) const {
+    throw InputError(path_ + ": " + where + ": " + rule);
+  }
+  void Keys(const Json& j, const std::string& where,
+            std::initializer_list<const char*> keys) const {
+    if (!j.is_object()) Fail(where, "must be a mapping");
+    for (const auto& [key, value] : j.items()) {
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
+        Fail(where + "." + key, "unknown key");
+      }
+    }
+    for (const char* key : keys) {
+      if (!j.contains(key)) Fail(where + "." + key, "missing");
+    }
+  }
+  double Number(const Json& j, const std::string& where) const {
+    if (!j.is_number()) Fail(where, "must be a number");
+    return j.get<double>();
+  }
+  std::vector<double> Numbers(const Json& j, const std::string& where, std::size_t size) const {
+    if (!j.is_array() || j.size() != size) {
+      Fail(where, "must be a list of " + std::to_string(size) + " numbers");
+    }
+    std::vector<double> values;
+    for (std::size_t i = 0; i < size; ++i) {
+      values.push_back(Number(j[i], where + "[" + std::to_string(i) + "]"));
+    }
+    return values;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+double GaussianModel::Likelihood(double x) const {
+  const double z = (x - mean) / sigma;
+  return Floored(std::exp(-0.5 * z * z));
+}
+
+double ColourModel::Likelihood(const std::vector<ColourCluster>& measured) const {
+  if (references.empty() || measured.empty()) return 0.5;
+  double weighted = 0.0, weights = 0.0;
+  for (const ColourCluster& reference : references) {
+    double best = 0.0;
+    for (const ColourCluster& m : measured) {
+      if (m.achromatic != reference.achromatic) continue;
+      best = std::max(best, std::exp(-0.5 * ClusterSquaredDistance(m, reference, sigmas)));
+    }
+    weighted += reference.pixel_fraction * best;
+    weights += reference.pixel_fraction;
+  }
+  return Floored(weights > 0.0 ? weighted / weights : 0.0);
+}
+
+double SiftModel::Likelihood(const SiftFeatures& measured) const {
+  if (measured.descriptors.rows() == 0 || bank.rows() < 2) return 0.5;
+  cv::BFMatcher matcher(cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> matches;
+  matcher.knnMatch(AsCvMat(measured.descriptors), AsCvMat(bank), matches, 2);
+  int matched = 0;
+  for (const std::vector<cv::DMatch>& m : matches) {
+    if (m.size() == 2 && m[0].distance < ratio * m[1].distance) ++matched;
+  }
+  const double share =
+      static_cast<double>(matched) / static_cast<double>(measured.descriptors.rows());
+  return kLikelihoodFloor + (1.0 - kLikelihoodFloor) * std::min(1.0, share / full_match_fraction);
+}
+
+std::vector<std::string> ObjectModelSet::names() const {
+  std::vector<std::string> result;
+  for (const ObjectModel& o : objects) result.push_back(o.name);
+  return result;
+}
+
+const ObjectModel* ObjectModelSet::Find(const std::string& name) const {
+  for (const ObjectModel& o : objects) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+bool ObjectModelSet::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const ObjectModel& o = objects[i];
+    const std::string where = "objects[" + std::to_string(i) + "]";
+    if (o.name.empty()) return fail(where + ".name: must not be empty");
+    if (!seen.insert(o.name).second) return fail(where + ".name: '" + o.name + "' repeats");
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      if (!(o.geometric[k].sigma > 0.0)) {
+        return fail(where + ".geometric." + GeometricFeatures::kNames[k] +
+                    ".sigma: must be positive");
+      }
+    }
+    for (double sigma : o.colour.sigmas) {
+      if (!(sigma > 0.0)) return fail(where + ".colour.sigmas: must be positive");
+    }
+    if (!(o.sift.ratio > 0.0 && o.sift.ratio <= 1.0)) {
+      return fail(where + ".sift.ratio: must be in (0, 1]");
+    }
+    if (!(o.sift.full_match_fraction > 0.0 && o.sift.full_match_fraction <= 1.0)) {
+      return fail(where + ".sift.full_match_fraction: must be in (0, 1]");
+    }
+  }
+  return true;
+}
+
+FeatureLikelihoods Likelihoods(const ObjectModelSet& models, const CandidateFeatures& measured) {
+  std::string error;
+  if (!models.IsValid(&error)) throw InputError("ObjectModelSet: " + error);
+  FeatureLikelihoods result;
+  result.objects = models.names();
+  result.per_feature.assign(kFeatureRowCount, std::vector<double>(models.objects.size()));
+  const std::array<double, GeometricFeatures::kCount> geometric = measured.geometric.AsArray();
+  for (std::size_t i = 0; i < models.objects.size(); ++i) {
+    const ObjectModel& o = models.objects[i];
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      result.per_feature[k][i] = o.geometric[k].Likelihood(geometric[k]);
+    }
+    result.per_feature[kColourFeatureRow][i] = o.colour.Likelihood(measured.colour);
+    result.per_feature[kSiftFeatureRow][i] = o.sift.Likelihood(measured.sift);
+  }
+  return result;
+}
+
+void WriteObjectModels(const ObjectModelSet& models, const std::string& path) {
+  std::string error;
+  if (!models.IsValid(&error)) throw InputError(path + ": " + error);
+  Json objects = Json::array();
+  for (const ObjectModel& o : models.objects) {
+    Json geometric = Json::object();
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      geometric[GeometricFeatures::kNames[k]] = {{"mean", o.geometric[k].mean},
+                                                 {"sigma", o.geometric[k].sigma}};
+    }
+    Json clusters = Json::array();
+    for (const ColourCluster& c : o.colour.references) {
+      const std::array<double, ColourCluster::kCount> values = c.AsArray();
+      clusters.push_back({{"values", values}, {"achromatic", c.achromatic}});
+    }
+    Json descriptors = Json::array();
+    for (Eigen::Index r = 0; r < o.sift.bank.rows(); ++r) {
+      descriptors.push_back(
+          std::vector<float>(o.sift.bank.row(r).data(), o.sift.bank.row(r).data() + 128));
+    }
+    objects.push_back({{"name", o.name},
+                       {"geometric", geometric},
+                       {"colour", {{"sigmas", o.colour.sigmas}, {"clusters", clusters}}},
+                       {"sift",
+                        {{"ratio", o.sift.ratio},
+                         {"full_match_fraction", o.sift.full_match_fraction},
+                         {"descriptors", descriptors}}}});
+  }
+  const Json root = {{"format", kFormat}, {"version", kVersion}, {"objects", objects}};
+  std::ofstream out(path);
+  out << root.dump(1) << '\n';
+  if (!out) throw InputError(path + ": cannot be written");
+}
+
+ObjectModelSet ReadObjectModels(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read");
+  Json root;
+  try {
+    root = Json::parse(in);
+  } catch (const Json::parse_error& e) {
+    throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  const Reader reader(path);
+  reader.Keys(root, "(root)", {"format", "version", "objects"});
+  if (root["format"] != kFormat) reader.Fail("format", std::string("must be '") + kFormat + "'");
+  if (root["version"] != kVersion) {
+    reader.Fail("version", "must be " + std::to_string(kVersion));
+  }
+  if (!root["objects"].is_array()) reader.Fail("objects", "must be a list");
+
+  ObjectModelSet models;
+  for (std::size_t i = 0; i < root["objects"].size(); ++i) {
+    const Json& j = root["objects"][i];
+    const std::string where = "objects[" + std::to_string(i) + "]";
+    reader.Keys(j, where, {"name", "geometric", "colour", "sift"});
+    ObjectModel& o = models.objects.emplace_back();
+    if (!j["name"].is_string()) reader.Fail(where + ".name", "must be a string");
+    o.name = j["name"].get<std::string>();
+
+    const Json& geometric = j["geometric"];
+    if (!geometric.is_object()) reader.Fail(where + ".geometric", "must be a mapping");
+    if (geometric.size() != GeometricFeatures::kCount) {
+      reader.Fail(where + ".geometric",
+                  "must hold the " + std::to_string(GeometricFeatures::kCount) + " features");
+    }
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      const std::string name = GeometricFeatures::kNames[k];
+      const std::string at = where + ".geometric." + name;
+      if (!geometric.contains(name)) reader.Fail(at, "missing");
+      reader.Keys(geometric[name], at, {"mean", "sigma"});
+      o.geometric[k].mean = reader.Number(geometric[name]["mean"], at + ".mean");
+      o.geometric[k].sigma = reader.Number(geometric[name]["sigma"], at + ".sigma");
+    }
+
+    const Json& colour = j["colour"];
+    reader.Keys(colour, where + ".colour", {"sigmas", "clusters"});
+    const std::vector<double> sigmas =
+        reader.Numbers(colour["sigmas"], where + ".colour.sigmas", ColourCluster::kCount);
+    std::copy(sigmas.begin(), sigmas.end(), o.colour.sigmas.begin());
+    if (!colour["clusters"].is_array()) reader.Fail(where + ".colour.clusters", "must be a list");
+    for (std::size_t c = 0; c < colour["clusters"].size(); ++c) {
+      const std::string at = where + ".colour.clusters[" + std::to_string(c) + "]";
+      const Json& cluster = colour["clusters"][c];
+      reader.Keys(cluster, at, {"values", "achromatic"});
+      const std::vector<double> v =
+          reader.Numbers(cluster["values"], at + ".values", ColourCluster::kCount);
+      if (!cluster["achromatic"].is_boolean()) reader.Fail(at + ".achromatic", "must be a boolean");
+      ColourCluster& r = o.colour.references.emplace_back();
+      r.mean_hue_rad = v[0], r.mean_saturation = v[1], r.scale = v[2], r.orientation_rad = v[3];
+      r.photometric_ratio = v[4], r.pixel_fraction = v[5], r.scattering_index = v[6];
+      r.achromatic = cluster["achromatic"].get<bool>();
+    }
+
+    const Json& sift = j["sift"];
+    reader.Keys(sift, where + ".sift", {"ratio", "full_match_fraction", "descriptors"});
+    o.sift.ratio = reader.Number(sift["ratio"], where + ".sift.ratio");
+    o.sift.full_match_fraction =
+        reader.Number(sift["full_match_fraction"], where + ".sift.full_match_fraction");
+    const Json& descriptors = sift["descriptors"];
+    if (!descriptors.is_array()) reader.Fail(where + ".sift.descriptors", "must be a list");
+    o.sift.bank.resize(static_cast<Eigen::Index>(descriptors.size()), 128);
+    for (std::size_t r = 0; r < descriptors.size(); ++r) {
+      const std::vector<double> row = reader.Numbers(
+          descriptors[r], where + ".sift.descriptors[" + std::to_string(r) + "]", 128);
+      for (int c = 0; c < 128; ++c) {
+        o.sift.bank(static_cast<Eigen::Index>(r), c) = static_cast<float>(row[c]);
+      }
+    }
+  }
+  std::string error;
+  if (!models.IsValid(&error)) throw InputError(path + ": " + error);
+  return models;
+}
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "recognition/colour_features.h"
+#include "recognition/fusion.h"
+#include "recognition/geometric_features.h"
+#include "recognition/sift_features.h"
+
+namespace cogrec::recognition {
+
+// Per-object likelihood models P(M_k | c = o_i) of the features (paper section 2.3), as
+// `cogrec train` learns them. Every likelihood lies in [kLikelihoodFloor, 1], so that fusion
+// never multiplies by zero; 0.5 stands for "no evidence".
+inline constexpr double kLikelihoodFloor = 1e-3;
+
+// One geometric scalar: exp(-0.5 ((x - mean) / sigma)^2), floored. Units those of the feature.
+struct GaussianModel {
+  double mean = 0.0;
+  double sigma = 1.0;
+
+  double Likelihood(double x) const;
+};
+
+// Reference colour clusters of an object. The distance between a measured and a reference
+// cluster is d^2 = sum over the seven numbers of ((m - r) / sigma)^2, the hue difference wrapped
+// to [-pi, pi] and the orientation difference to [-pi/2, pi/2]; hue and orientation are left out
+// between two achromatic clusters, and an achromatic and a chromatic cluster never match. The
+// likelihood is the pixel-fraction-weighted mean over the references of exp(-0.5 d^2) to the
+// best-matching measured cluster, floored; 0.5 when either side has no clusters.
+struct ColourModel {
+  std::vector<ColourCluster> references;
+  // Order of ColourCluster::AsArray(): hue [rad], saturation, scale, orientation [rad],
+  // photometric ratio, pixel fraction, scattering index.
+  std::array<double, ColourCluster::kCount> sigmas = {0.3, 0.15, 0.01, 0.5, 0.3, 0.15, 0.2};
+
+  double Likelihood(const std::vector<ColourCluster>& measured) const;
+};
+
+// A bank of an object's SIFT descriptors. A measured descriptor matches when its nearest bank
+// descriptor is closer than ratio times the second nearest (Lowe's test, cv::BFMatcher, L2); the
+// likelihood is kLikelihoodFloor + (1 - kLikelihoodFloor) min(1, matched share /
+// full_match_fraction). 0.5 when nothing was measured or the bank holds fewer than two
+// descriptors.
+struct SiftModel {
+  SiftDescriptors bank;
+  double ratio = 0.8;
+  double full_match_fraction = 0.3;
+
+  double Likelihood(const SiftFeatures& measured) const;
+};
+
+struct ObjectModel {
+  std::string name;
+  // Order of GeometricFeatures::AsArray().
+  std::array<GaussianModel, GeometricFeatures::kCount> geometric;
+  ColourModel colour;
+  SiftModel sift;
+};
+
+struct ObjectModelSet {
+  std::vector<ObjectModel> objects;
+
+  std::vector<std::string> names() const;
+  // The model called name, or nullptr.
+  const ObjectModel* Find(const std::string& name) const;
+  // False, with a message naming the object and field, when names are empty or repeated, a sigma
+  // is not positive, or a SIFT setting is outside (0, 1].
+  bool IsValid(std::string* error) const;
+};
+
+// What one look measured of one candidate.
+struct CandidateFeatures {
+  GeometricFeatures geometric;
+  std::vector<ColourCluster> colour;
+  SiftFeatures sift;
+};
+
+// Rows of FeatureLikelihoods::per_feature made by Likelihoods(): the nine geometric numbers, then
+// colour, then SIFT.
+inline constexpr int kColourFeatureRow = GeometricFeatures::kCount;
+inline constexpr int kSiftFeatureRow = GeometricFeatures::kCount + 1;
+inline constexpr int kFeatureRowCount = GeometricFeatures::kCount + 2;
+
+// P(M_k | c = o_i) of every feature k under every object model i, objects in the set's order.
+// Throws InputError when the set is invalid.
+FeatureLikelihoods Likelihoods(const ObjectModelSet& models, const CandidateFeatures& measured);
+
+// JSON files ({"format": "cogrec_object_models", "version": 1, "objects": [...]}). Write throws
+// InputError when the set is invalid or the file cannot be written; Read throws InputError naming
+// the file and the key when it cannot be read, is not such a file, has unknown or missing keys,
+// or holds an invalid set.
+void WriteObjectModels(const ObjectModelSet& models, const std::string& path);
+ObjectModelSet ReadObjectModels(const std::string& path);
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,88 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace cogrec::recognition {
+
+// Bayesian fusion of feature likelihoods (paper section 2.3, equation (1)).
+
+// Per-feature positive likelihoods of one candidate c.
+struct FeatureLikelihoods {
+  // The catalogue objects o_i, in a fixed order.
+  std::vector<std::string> objects;
+  // per_feature[k][i] = P(M_k | c = o_i), in [0, 1]; each row has objects.size() entries.
+  std::vector<std::vector<double>> per_feature;
+};
+
+// P(c = o_i | M^c) by equation (1):
+//   P = 1 / (1 + neg (1 - prior_i) / (pos prior_i)),
+//   pos = prod_k P(M_k | c = o_i),  neg = prod_k max_{j != i} P(M_k | c = o_j),
+// the features taken as independent. When pos prior_i is 0 the result is 0 (or prior_i when neg
+// (1 - prior_i) is 0 too). Throws InputError when i is out of range, fewer than two objects are
+// given (the negative likelihood needs a rival), a row has the wrong length, a likelihood is
+// outside [0, 1], or prior_i is outside [0, 1].
+double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i);
+
+// Posterior(i, likelihoods, priors[i]) for every object. Throws as Posterior does, or when
+// priors.size() differs from the number of objects.
+std::vector<double> Posteriors(const FeatureLikelihoods& likelihoods,
+                               const std::vector<double>& priors);
+
+// 0.5 + confidence (likelihood - 0.5): confidence 1 leaves a likelihood unchanged, 0 makes it
+// uninformative (0.5). Used by occlusion handling and adaptive confidence (paper section 2.4).
+// Throws InputError when confidence is outside [0, 1].
+double ScaleTowardHalf(double likelihood, double confidence);
+
+struct CandidateTrackerParams {
+  // A candidate is the same physical object as a tracked one whose position is within this
+  // distance in the world frame W [m].
+  double match_radius_m = 0.05;
+  // Carried priors are clamped to [min_prior, 1 - min_prior] so that no look can lock a
+  // candidate's belief at 0 or 1.
+  double min_prior = 1e-4;
+
+  bool IsValid(std::string* error) const;
+};
+
+// One physical candidate followed across looks.
+struct TrackedCandidate {
+  int id = 0;                                     // 1, 2, ... in order of first sighting
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // mean of its observed positions [m]
+  std::vector<double> posteriors;                 // P(c = o_i | M^c) after the latest look
+  int looks = 0;                                  // how many looks saw it
+};
+
+// Carries each physical candidate's posterior over to the next look as its prior (paper section
+// 2.3: "for following iterations, we carry out priori information from each previous
+// iteration"). A new candidate starts from the equiprobable prior P(c = o_i) = 1 / N over the N
+// catalogue objects, so that P(c != o_i) = (N - 1) / N.
+class CandidateTracker {
+ public:
+  // Throws InputError when fewer than two objects are given or params are invalid.
+  explicit CandidateTracker(std::vector<std::string> objects,
+                            const CandidateTrackerParams& params = {});
+
+  // One look: candidate positions p_W [m] and their likelihoods (objects in the tracker's order).
+  // Each candidate is matched to the nearest unmatched track within match_radius_m (closest
+  // pairs first), or starts a new track. Returns the track id of each candidate; the tracks'
+  // posteriors are updated. Throws InputError when the sizes disagree or a likelihood set names
+  // other objects.
+  std::vector<int> Update(const std::vector<Eigen::Vector3d>& p_W,
+                          const std::vector<FeatureLikelihoods>& likelihoods);
+
+  const std::vector<std::string>& objects() const { return objects_; }
+  const std::vector<TrackedCandidate>& tracks() const { return tracks_; }
+  // The track with this id; aborts when there is none.
+  const TrackedCandidate& track(int id) const;
+  double initial_prior() const { return 1.0 / static_cast<double>(objects_.size()); }
+
+ private:
+  std::vector<std::string> objects_;
+  CandidateTrackerParams params_;
+  std::vector<TrackedCandidate> tracks_;
+};
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,205 @@
+#include "recognition/geometric_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "core/input_error.h"
+
+namespace cogrec::recognition {
+namespace {
+
+using Polygon = std::vector<Eigen::Vector2d>;
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Monotone chain; counter-clockwise, without repeated or collinear points.
+Polygon ConvexHull(Polygon points) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  Polygon hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
+    while (k >= lower && Cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0) --k;
+    hull[k++] = points[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+double Area(const Polygon& polygon) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+Eigen::Vector2d Centroid(const Polygon& polygon) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : polygon) mean += p;
+  if (polygon.empty()) return mean;
+  mean /= static_cast<double>(polygon.size());
+  const double area = Area(polygon);
+  if (polygon.size() < 3 || area <= 0.0) return mean;
+  // Area centroid of the triangle fan around the vertex mean.
+  Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    weighted += 0.5 * Cross(mean, a, b) * (mean + a + b) / 3.0;
+  }
+  return weighted / area;
+}
+
+bool ConvexContains(const Polygon& hull, const Eigen::Vector2d& p) {
+  if (hull.size() < 3) return false;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    if (Cross(hull[i], hull[(i + 1) % hull.size()], p) < 0.0) return false;
+  }
+  return true;
+}
+
+// Sides (width <= length) of the minimum-area rectangle around a convex polygon: one side of
+// that rectangle lies along an edge of the polygon.
+std::pair<double, double> MinAreaRectangle(const Polygon& hull) {
+  if (hull.size() < 2) return {0.0, 0.0};
+  double best_area = std::numeric_limits<double>::infinity();
+  std::pair<double, double> best{0.0, 0.0};
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
+    if (edge.norm() == 0.0) continue;
+    const Eigen::Vector2d u = edge.normalized();
+    const Eigen::Vector2d v(-u.y(), u.x());
+    double u_lo = 0.0, u_hi = 0.0, v_lo = 0.0, v_hi = 0.0;
+    for (const Eigen::Vector2d& p : hull) {
+      const double a = u.dot(p - hull[i]), b = v.dot(p - hull[i]);
+      u_lo = std::min(u_lo, a), u_hi = std::max(u_hi, a);
+      v_lo = std::min(v_lo, b), v_hi = std::max(v_hi, b);
+    }
+    const double a = u_hi - u_lo, b = v_hi - v_lo;
+    if (a * b < best_area) {
+      best_area = a * b;
+      best = {std::min(a, b), std::max(a, b)};
+    }
+  }
+  return best;
+}
+
+std::pair<long, long> ColumnKey(const Eigen::Vector3d& p, double cell_size_m) {
+  return {static_cast<long>(std::floor(p.x() / cell_size_m)),
+          static_cast<long>(std::floor(p.y() / cell_size_m))};
+}
+
+}  // namespace
+
+bool GeometricFeatureParams::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error != nullptr) *error = message;
+    return false;
+  };
+  if (!(top_layer_cells >= 0.0)) return fail("top_layer_cells: must be at least 0");
+  if (!(middle_layer_cells >= 0.0)) return fail("middle_layer_cells: must be at least 0");
+  if (!(circle_margin_cells >= 0.0)) return fail("circle_margin_cells: must be at least 0");
+  return true;
+}
+
+GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cells_P,
+                                           double cell_size_m,
+                                           const GeometricFeatureParams& params) {
+  std::string error;
+  if (!params.IsValid(&error)) throw InputError("GeometricFeatureParams: " + error);
+  if (!(cell_size_m > 0.0))
+    throw InputError("ComputeGeometricFeatures: cell_size_m must be positive");
+  GeometricFeatures f;
+  if (cells_P.empty()) return f;
+  const double s = cell_size_m;
+
+  double top_z = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : cells_P) top_z = std::max(top_z, p.z());
+  f.height_m = top_z;
+
+  Polygon top_xy, middle_xy, all_xy;
+  std::set<std::pair<long, long>> top_columns;
+  std::vector<std::pair<std::pair<long, long>, double>> column_tops;
+  for (const Eigen::Vector3d& p : cells_P) {
+    all_xy.push_back(p.head<2>());
+    column_tops.emplace_back(ColumnKey(p, s), p.z());
+    if (p.z() >= top_z - params.top_layer_cells * s) {
+      top_xy.push_back(p.head<2>());
+      top_columns.insert(ColumnKey(p, s));
+    }
+    if (std::abs(p.z() - 0.5 * f.height_m) <= params.middle_layer_cells * s) {
+      middle_xy.push_back(p.head<2>());
+    }
+  }
+
+  const Polygon top_hull = ConvexHull(top_xy);
+  f.top_area_m2 = Area(top_hull);
+  std::tie(f.top_width_m, f.top_length_m) = MinAreaRectangle(top_hull);
+  f.middle_width_m = MinAreaRectangle(ConvexHull(middle_xy)).first;
+
+  // Circle of the top hull's area around its centroid.
+  const Eigen::Vector2d centre = Centroid(top_hull);
+  const double radius = std::sqrt(f.top_area_m2 / std::numbers::pi);
+  int outside = 0;
+  for (const Eigen::Vector2d& xy : all_xy) {
+    if ((xy - centre).norm() > radius + params.circle_margin_cells * s) ++outside;
+  }
+  f.circle_surface = static_cast<double>(outside) / static_cast<double>(all_xy.size());
+
+  // Mean column height over the occupied columns, each to its highest cell.
+  std::sort(column_tops.begin(), column_tops.end());
+  double height_sum = 0.0;
+  int columns = 0;
+  for (std::size_t i = 0; i < column_tops.size(); ++i) {
+    if (i + 1 < column_tops.size() && column_tops[i + 1].first == column_tops[i].first) continue;
+    height_sum += column_tops[i].second;
+    ++columns;
+  }
+  f.volume_m3 = Area(ConvexHull(all_xy)) * std::max(0.0, height_sum / columns);
+
+  // Grid squares whose centres lie in the top hull, and how many of them hold a top cell.
+  if (top_hull.size() >= 3) {
+    Eigen::Vector2d lo = top_hull.front(), hi = top_hull.front();
+    for (const Eigen::Vector2d& p : top_hull) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    int inside = 0, occupied = 0;
+    for (long x = static_cast<long>(std::floor(lo.x() / s)); x * s <= hi.x(); ++x) {
+      for (long y = static_cast<long>(std::floor(lo.y() / s)); y * s <= hi.y(); ++y) {
+        if (!ConvexContains(top_hull, {(x + 0.5) * s, (y + 0.5) * s})) continue;
+        ++inside;
+        if (top_columns.count({x, y}) > 0) ++occupied;
+      }
+    }
+    if (inside > 0) f.concave_index = 1.0 - static_cast<double>(occupied) / inside;
+  }
+  return f;
+}
+
+GeometricFeatures ComputeGeometricFeatures(const Octree& octree, const ObjectSegment& segment,
+                                           const Context& context,
+                                           const GeometricFeatureParams& params) {
+  std::vector<Eigen::Vector3d> cells_P;
+  cells_P.reserve(segment.cells.size());
+  for (int c : segment.cells) {
+    cells_P.push_back(context.ToPlaneFrame(octree.cell(c).mean_C.cast<double>()));
+  }
+  return ComputeGeometricFeatures(cells_P, octree.params().cell_size_m, params);
+}
+
+}  // namespace cogrec::recognition

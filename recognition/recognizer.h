@@ -1,0 +1,78 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera_intrinsics.h"
+#include "core/pose.h"
+#include "core/scene_observation.h"
+#include "recognition/cloud_io.h"
+#include "recognition/front_end.h"
+#include "recognition/occlusion_boundary.h"
+
+namespace cogrec::recognition {
+
+struct RecognizerParams {
+  FrontEndParams front_end;
+  OcclusionParams occlusion;
+
+  // False, with a message naming the field and the rule, when a value is out of range.
+  bool IsValid(std::string* error) const;
+};
+
+struct StageTiming {
+  std::string stage;  // contexts, octree, segmentation, occlusion, observation, ...
+  double ms = 0.0;    // wall time
+};
+
+// One segmented object of the frame.
+struct RecognizedObject {
+  int id = 0;  // k of segments_image and SceneObservation::objects[k - 1]
+  int context_index = 0;  // into RecognitionResult::front_end
+  int segment_index = 0;  // into front_end[context_index].segments
+  SegmentOcclusion occlusion;
+  // FeatureConfidence of each Feature (index = static_cast<int>(Feature)).
+  std::array<double, kFeatureCount> confidence{};
+  // HOOK(features): per-object features (recognition/features*, colour_features*,
+  // sift_features*) go here once written, e.g. the nine geometric numbers, the colour clusters
+  // and the SIFT keypoint count.
+  // HOOK(fusion): per-feature likelihoods scaled by `confidence` with ScaleLikelihood, and the
+  // posteriors of recognition/fusion*, go here.
+};
+
+struct RecognitionResult {
+  std::vector<ContextSegments> front_end;
+  std::vector<RecognizedObject> objects;
+  SceneObservation observation;
+  // True when X_WC was given; otherwise W is LevelledCameraFrame of the first context (or the
+  // camera frame itself when no context was found).
+  bool world_known = false;
+  // Per pixel of the input, row-major: 0 = not an object, k = object k.
+  std::vector<std::uint16_t> segments_image;
+  std::vector<StageTiming> timings;
+};
+
+// Recognition of one frame: front end (contexts, octree, segmentation), occlusion boundary cells
+// and the SceneObservation the search gets. Plain to construct; Recognize keeps no state.
+class Recognizer {
+ public:
+  // Throws InputError when params are invalid.
+  explicit Recognizer(const RecognizerParams& params = {});
+
+  const RecognizerParams& params() const { return params_; }
+
+  // cloud: organized, in the camera optical frame C. X_WC: the camera in the world when known.
+  // intrinsics: the frame's; fitted from the cloud when absent (throws InputError when fewer than
+  // 100 points are valid). No table or no object is an empty result, not an error.
+  RecognitionResult Recognize(const OrganizedCloud& cloud,
+                              const std::optional<RigidTransform>& X_WC,
+                              const std::optional<CameraIntrinsics>& intrinsics) const;
+
+ private:
+  RecognizerParams params_;
+};
+
+}  // namespace cogrec::recognition

@@ -1,0 +1,193 @@
+#include "recognition/scene_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_set>
+
+namespace cogrec::recognition {
+namespace {
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+// Monotone chain, counter-clockwise, no repeated first point.
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && Cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+struct Rectangle {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double width = 0.0, depth = 0.0, yaw = 0.0;
+};
+
+// Minimum-area enclosing rectangle: one of its sides lies on a hull edge.
+Rectangle MinAreaRectangle(const std::vector<Eigen::Vector2d>& points) {
+  const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
+  Rectangle best;
+  if (hull.empty()) return best;
+  double best_area = std::numeric_limits<double>::infinity();
+  const std::size_t n = hull.size();
+  for (std::size_t e = 0; e < std::max<std::size_t>(n, 1); ++e) {
+    Eigen::Vector2d axis = n >= 2 ? Eigen::Vector2d(hull[(e + 1) % n] - hull[e])
+                                  : Eigen::Vector2d::UnitX();
+    if (axis.norm() <= 0.0) continue;
+    axis.normalize();
+    const Eigen::Vector2d normal(-axis.y(), axis.x());
+    double lo_a = std::numeric_limits<double>::infinity(), hi_a = -lo_a, lo_n = lo_a, hi_n = -lo_a;
+    for (const Eigen::Vector2d& p : hull) {
+      lo_a = std::min(lo_a, p.dot(axis)), hi_a = std::max(hi_a, p.dot(axis));
+      lo_n = std::min(lo_n, p.dot(normal)), hi_n = std::max(hi_n, p.dot(normal));
+    }
+    const double area = (hi_a - lo_a) * (hi_n - lo_n);
+    if (area >= best_area) continue;
+    best_area = area;
+    best.center = 0.5 * (lo_a + hi_a) * axis + 0.5 * (lo_n + hi_n) * normal;
+    best.width = hi_a - lo_a;
+    best.depth = hi_n - lo_n;
+    best.yaw = std::atan2(axis.y(), axis.x());
+  }
+  // One box, four yaws: keep the one in [-pi/4, pi/4), swapping width and depth by quarter turns.
+  while (best.yaw >= M_PI / 4.0) best.yaw -= M_PI / 2.0, std::swap(best.width, best.depth);
+  while (best.yaw < -M_PI / 4.0) best.yaw += M_PI / 2.0, std::swap(best.width, best.depth);
+  return best;
+}
+
+// Height of W's point (x, y) on the plane n . p + d = 0 (n with a positive z).
+double PlaneZ(const Eigen::Vector3d& n_W, double d_W, const Eigen::Vector2d& xy) {
+  return -(n_W.x() * xy.x() + n_W.y() * xy.y() + d_W) / n_W.z();
+}
+
+}  // namespace
+
+RigidTransform LevelledCameraFrame(const Context& context) {
+  const Eigen::Vector3d z = context.normal_C.normalized();
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - z.x() * z;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitZ() - z.z() * z;
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R_CW;
+  R_CW << x, y, z;
+  const Eigen::Vector3d origin_C = -context.offset_m * z;
+  RigidTransform X_WC = RigidTransform::Identity();
+  X_WC.linear() = R_CW.transpose();
+  X_WC.translation() = -(R_CW.transpose() * origin_C);
+  return X_WC;
+}
+
+ObjectBox FitObjectBox(const Octree& octree, const Context& context, const ObjectSegment& segment,
+                       const RigidTransform& X_WC) {
+  std::vector<Eigen::Vector2d> xy_W;
+  xy_W.reserve(segment.cells.size());
+  double top = 0.0;
+  for (int c : segment.cells) {
+    const Eigen::Vector3d p_C = octree.cell(c).mean_C.cast<double>();
+    xy_W.push_back((X_WC * p_C).head<2>());
+    top = std::max(top, context.HeightOf(p_C));
+  }
+  const Rectangle rectangle = MinAreaRectangle(xy_W);
+  const Eigen::Vector3d n_W = X_WC.linear() * context.normal_C;
+  const double d_W = context.offset_m - n_W.dot(X_WC.translation());
+  ObjectBox box;
+  box.width_m = rectangle.width;
+  box.depth_m = rectangle.depth;
+  box.height_m = top;
+  box.yaw_rad = rectangle.yaw;
+  box.center_W << rectangle.center, PlaneZ(n_W, d_W, rectangle.center) + 0.5 * top;
+  return box;
+}
+
+ContextObservation ObserveContext(const OrganizedCloud& cloud, const Context& context, int id,
+                                  const RigidTransform& X_WC) {
+  ContextObservation out;
+  out.id = id;
+  out.normal_W = X_WC.linear() * context.normal_C;
+  out.offset_m = context.offset_m - out.normal_W.dot(X_WC.translation());
+  out.height_m = (X_WC * context.origin_C).z();
+  std::vector<Eigen::Vector2d> corners;
+  for (const Eigen::Vector2d& q : context.hull_xy_P) {
+    const Eigen::Vector3d p_C =
+        context.origin_C + q.x() * context.axis_x_C + q.y() * context.axis_y_C;
+    corners.push_back((X_WC * p_C).head<2>());
+  }
+  out.hull_xy_W = ConvexHull(corners);
+  // One point per occupied square centimetre, the first seen.
+  constexpr double kThinning_m = 0.01;
+  std::unordered_set<std::int64_t> occupied;
+  for (int i : context.inlier_pixels) {
+    const Eigen::Vector3d p_C = cloud.p_C[i].cast<double>();
+    const Eigen::Vector3d on_plane_C = p_C - context.HeightOf(p_C) * context.normal_C;
+    const Eigen::Vector2d xy = (X_WC * on_plane_C).head<2>();
+    const std::int64_t key = (static_cast<std::int64_t>(std::floor(xy.x() / kThinning_m)) << 32) ^
+                             static_cast<std::uint32_t>(std::floor(xy.y() / kThinning_m));
+    if (occupied.insert(key).second) out.seen_surface_xy_W.push_back(xy);
+  }
+  return out;
+}
+
+SceneObservation BuildSceneObservation(
+    const OrganizedCloud& cloud, const std::vector<ContextSegments>& front_end,
+    const std::vector<std::vector<SegmentOcclusion>>& occlusion, const RigidTransform& X_WC,
+    const CameraIntrinsics& intrinsics) {
+  SceneObservation out;
+  out.X_WC = X_WC;
+  out.intrinsics = intrinsics;
+  out.illumination = MeasureIllumination(cloud);
+  int object_id = 0;
+  for (std::size_t c = 0; c < front_end.size(); ++c) {
+    const ContextSegments& context = front_end[c];
+    const int context_id = static_cast<int>(c) + 1;
+    out.contexts.push_back(ObserveContext(cloud, context.context, context_id, X_WC));
+    for (std::size_t s = 0; s < context.segments.size(); ++s) {
+      const ObjectSegment& segment = context.segments[s];
+      const ObjectBox box = FitObjectBox(context.octree, context.context, segment, X_WC);
+      ObservedObject object;
+      object.id = ++object_id;
+      object.context_id = context_id;
+      object.center_W = box.center_W;
+      object.width_m = box.width_m;
+      object.depth_m = box.depth_m;
+      object.height_m = box.height_m;
+      object.yaw_rad = box.yaw_rad;
+      object.point_count = segment.point_count;
+      if (c < occlusion.size() && s < occlusion[c].size()) {
+        const SegmentOcclusion& o = occlusion[c][s];
+        object.occluded = !o.cells.empty();
+        for (const OcclusionBoundaryCell& cell : o.cells) {
+          out.occlusion_boundary_cells_W.push_back(X_WC * cell.p_C);
+        }
+      }
+      out.objects.push_back(object);
+    }
+  }
+  return out;
+}
+
+double MeasureIllumination(const OrganizedCloud& cloud) {
+  if (cloud.size() == 0) return 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < cloud.size(); ++i) {
+    sum += 0.299 * cloud.rgb[3 * i] + 0.587 * cloud.rgb[3 * i + 1] + 0.114 * cloud.rgb[3 * i + 2];
+  }
+  return std::min(1.0, 2.0 * sum / cloud.size() / 255.0);
+}
+
+}  // namespace cogrec::recognition

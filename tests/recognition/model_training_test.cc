@@ -1,0 +1,88 @@
+// Learning an object's likelihood models from its training views, and telling two objects apart
+// with them through equation (1).
+#include "recognition/model_training.h"
+
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+#include "recognition/fusion.h"
+
+namespace cogrec::recognition {
+namespace {
+
+CandidateFeatures Sample(double height_m, double top_width_m, double hue_rad, int descriptors,
+                         float descriptor_value) {
+  CandidateFeatures sample;
+  sample.geometric.height_m = height_m;
+  sample.geometric.top_width_m = top_width_m;
+  sample.geometric.top_length_m = top_width_m;
+  sample.geometric.middle_width_m = top_width_m;
+  sample.geometric.top_area_m2 = top_width_m * top_width_m;
+  sample.geometric.volume_m3 = top_width_m * top_width_m * height_m;
+  ColourCluster cluster;
+  cluster.mean_hue_rad = hue_rad;
+  cluster.mean_saturation = 0.8;
+  cluster.pixel_fraction = 1.0;
+  cluster.scattering_index = 1.0;
+  cluster.photometric_ratio = 0.5;
+  sample.colour = {cluster};
+  sample.sift.keypoints_uv.assign(descriptors, Eigen::Vector2f::Zero());
+  sample.sift.descriptors = SiftDescriptors::Constant(descriptors, 128, descriptor_value);
+  for (int d = 0; d < descriptors; ++d) sample.sift.descriptors(d, d % 128) += 50.0f;
+  return sample;
+}
+
+TEST(ModelTraining, GaussiansAreTheSampleMeanAndSigma) {
+  const std::vector<CandidateFeatures> samples = {Sample(0.10, 0.06, 1.0, 3, 1.0f),
+                                                  Sample(0.12, 0.06, 1.0, 3, 1.0f),
+                                                  Sample(0.14, 0.06, 1.0, 3, 1.0f)};
+  const ObjectModel model = FitObjectModel("box", samples);
+  EXPECT_EQ(model.name, "box");
+  EXPECT_NEAR(model.geometric[0].mean, 0.12, 1e-12);
+  EXPECT_NEAR(model.geometric[0].sigma, 0.02, 1e-12);  // sample sigma of 0.10, 0.12, 0.14
+  // All views agree on the width: the sigma is the floor, not zero.
+  EXPECT_NEAR(model.geometric[3].mean, 0.06, 1e-12);
+  EXPECT_DOUBLE_EQ(model.geometric[3].sigma, ModelTrainingParams{}.min_geometric_sigma[3]);
+}
+
+TEST(ModelTraining, ColourReferencesAreTheMedoidViewsClusters) {
+  // Two views agree on hue 1.0, one outlier says 2.5: the references come from a hue-1.0 view.
+  const std::vector<CandidateFeatures> samples = {Sample(0.1, 0.06, 2.5, 1, 0.0f),
+                                                  Sample(0.1, 0.06, 1.0, 1, 0.0f),
+                                                  Sample(0.1, 0.06, 1.05, 1, 0.0f)};
+  const ObjectModel model = FitObjectModel("cup", samples);
+  ASSERT_EQ(model.colour.references.size(), 1u);
+  EXPECT_NEAR(model.colour.references[0].mean_hue_rad, 1.0, 0.06);
+}
+
+TEST(ModelTraining, SiftBankIsThinnedEvenlyOverTheViews) {
+  ModelTrainingParams params;
+  params.max_sift_descriptors = 10;
+  const std::vector<CandidateFeatures> samples = {Sample(0.1, 0.06, 1.0, 20, 1.0f),
+                                                  Sample(0.1, 0.06, 1.0, 20, 2.0f)};
+  const ObjectModel model = FitObjectModel("can", samples, params);
+  ASSERT_EQ(model.sift.bank.rows(), 10);
+  int from_first = 0;
+  for (int r = 0; r < model.sift.bank.rows(); ++r) from_first += model.sift.bank(r, 127) < 1.5f;
+  EXPECT_EQ(from_first, 5) << "half the bank from each view";
+}
+
+TEST(ModelTraining, NoViewIsAnInputError) {
+  EXPECT_THROW(FitObjectModel("ghost", {}), InputError);
+}
+
+TEST(ModelTraining, FittedModelsTellTheirObjectsApartThroughEquationOne) {
+  ObjectModelSet set;
+  set.objects.push_back(FitObjectModel(
+      "tall_red", std::vector<CandidateFeatures>{Sample(0.20, 0.06, 0.1, 4, 1.0f),
+                                                 Sample(0.21, 0.06, 0.1, 4, 1.0f)}));
+  set.objects.push_back(FitObjectModel(
+      "short_blue", std::vector<CandidateFeatures>{Sample(0.08, 0.10, 4.0, 4, 9.0f),
+                                                   Sample(0.09, 0.10, 4.0, 4, 9.0f)}));
+  const FeatureLikelihoods likelihoods = Likelihoods(set, Sample(0.205, 0.06, 0.12, 4, 1.0f));
+  EXPECT_GT(Posterior(0, likelihoods, 0.5), 0.9);
+  EXPECT_LT(Posterior(1, likelihoods, 0.5), 0.1);
+}
+
+}  // namespace
+}  // namespace cogrec::recognition
