@@ -19,6 +19,7 @@
 #include "core/input_error.h"
 #include "frame_io/frame_dir.h"
 #include "recognition/cloud_io.h"
+#include "recognition/feature_models.h"
 #include "recognition/recognizer.h"
 
 namespace cogrec::app {
@@ -31,8 +32,8 @@ using recognition::Layer;
 using Clock = std::chrono::steady_clock;
 
 constexpr char kModelsNote[] =
-    "the object models are not trained yet: geometric features, colour clusters, SIFT keypoints, "
-    "likelihoods, best_match and posteriors are null";
+    "no --models given: objects are measured but not classified, so likelihoods, best_match and "
+    "posteriors are null";
 
 struct RecognizeFlags {
   std::string frame;
@@ -87,6 +88,30 @@ void CheckFlags(const RecognizeFlags& flags) {
   }
 }
 
+nlohmann::json GeometricJson(const recognition::GeometricFeatures& features) {
+  nlohmann::json j;
+  const auto values = features.AsArray();
+  for (int k = 0; k < recognition::GeometricFeatures::kCount; ++k) {
+    j[recognition::GeometricFeatures::kNames[k]] = values[k];
+  }
+  return j;
+}
+
+nlohmann::json ColourJson(const std::vector<recognition::ColourCluster>& clusters) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const recognition::ColourCluster& c : clusters) {
+    j.push_back({{"mean_hue_rad", c.mean_hue_rad},
+                 {"mean_saturation", c.mean_saturation},
+                 {"scale", c.scale},
+                 {"orientation_rad", c.orientation_rad},
+                 {"photometric_ratio", c.photometric_ratio},
+                 {"pixel_fraction", c.pixel_fraction},
+                 {"scattering_index", c.scattering_index},
+                 {"achromatic", c.achromatic}});
+  }
+  return j;
+}
+
 nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
                           const recognition::RecognizedObject& object,
                           const std::map<std::pair<int, int>, int>& object_of_segment,
@@ -132,10 +157,9 @@ nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
         {"depth_m", observed.depth_m},
         {"height_m", observed.height_m},
         {"yaw_rad", observed.yaw_rad}}},
-      // HOOK(features): the nine geometric numbers, colour clusters and SIFT keypoint count.
-      {"geometric_features", nullptr},
-      {"colour_clusters", nullptr},
-      {"sift_keypoint_count", nullptr},
+      {"geometric_features", GeometricJson(object.features.geometric)},
+      {"colour_clusters", ColourJson(object.features.colour)},
+      {"sift_keypoint_count", object.features.sift.count()},
       {"occlusion",
        {{"occluded", observed.occluded},
         {"boundary_cell_count", s.boundary_cell_count},
@@ -147,12 +171,28 @@ nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
         {"bottom_occluded", s.bottom_occluded},
         {"cells", cells}}},
       {"feature_confidence", confidence},
-      // HOOK(fusion): per-feature likelihoods (scaled by feature_confidence) and posteriors.
       {"feature_likelihoods", nullptr},
+      {"posteriors", nullptr},
       {"best_match", nullptr},
       {"best_posterior", nullptr},
   };
   if (with_target) j["target_posterior"] = nullptr;
+  if (object.best_model >= 0) {
+    // Rows: the nine geometric numbers, colour, SIFT; each scaled by its feature confidence.
+    nlohmann::json likelihoods, posteriors;
+    const recognition::FeatureLikelihoods& l = object.likelihoods;
+    for (int k = 0; k < recognition::kFeatureCount; ++k) {
+      nlohmann::json row;
+      for (std::size_t i = 0; i < l.objects.size(); ++i) row[l.objects[i]] = l.per_feature[k][i];
+      likelihoods[std::string(recognition::ToString(static_cast<Feature>(k)))] = row;
+    }
+    for (std::size_t i = 0; i < l.objects.size(); ++i) posteriors[l.objects[i]] = object.posteriors[i];
+    j["feature_likelihoods"] = likelihoods;
+    j["posteriors"] = posteriors;
+    j["best_match"] = observed.best_match;
+    j["best_posterior"] = observed.best_posterior;
+    if (with_target) j["target_posterior"] = observed.target_posterior;
+  }
   return j;
 }
 
@@ -176,7 +216,7 @@ nlohmann::json RecognitionJson(const RecognizeFlags& flags, const Input& input,
   j["illumination"] = observation.illumination;
   j["target"] = flags.target.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.target);
   j["models"] = flags.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.models);
-  j["note"] = kModelsNote;
+  if (flags.models.empty()) j["note"] = kModelsNote;
 
   nlohmann::json contexts = nlohmann::json::array();
   for (const ContextObservation& context : observation.contexts) {
@@ -263,7 +303,12 @@ int RunRecognize(const RecognizeFlags& flags) {
   const auto read_start = Clock::now();
   const Input input = ReadInput(flags);
   const double read_ms = MsSince(read_start);
-  const recognition::Recognizer recognizer;
+  std::optional<recognition::ObjectModelSet> models;
+  if (!flags.models.empty()) models = recognition::ReadObjectModels(flags.models);
+  if (!flags.target.empty() && !models) {
+    throw InputError("--target " + flags.target + " needs --models FILE to compute posteriors");
+  }
+  const recognition::Recognizer recognizer({}, std::move(models), flags.target);
   const recognition::RecognitionResult result =
       recognizer.Recognize(input.cloud, input.X_WC, input.intrinsics);
 

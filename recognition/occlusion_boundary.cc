@@ -258,8 +258,4 @@ double FeatureConfidence(Feature feature, const OcclusionSummary& s) {
   return std::clamp(1.0 - hit, 0.0, 1.0);
 }
 
-double ScaleLikelihood(double likelihood, double confidence) {
-  return 0.5 + std::clamp(confidence, 0.0, 1.0) * (likelihood - 0.5);
-}
-
 }  // namespace cogrec::recognition

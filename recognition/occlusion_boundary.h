@@ -150,8 +150,6 @@ std::string_view ToString(Feature feature);
 //   colour, SIFT      1 - o               roughly the hidden share of the outline
 double FeatureConfidence(Feature feature, const OcclusionSummary& summary);
 
-// The paper's linear move toward equiprobability: 0.5 + confidence (likelihood - 0.5); a
-// confidence of 0 gives exactly 0.5.
-double ScaleLikelihood(double likelihood, double confidence);
+// A likelihood is moved toward 0.5 by its confidence with ScaleTowardHalf (recognition/fusion.h).
 
 }  // namespace cogrec::recognition

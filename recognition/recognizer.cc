@@ -1,9 +1,14 @@
 #include "recognition/recognizer.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/input_error.h"
+#include "recognition/colour_features.h"
+#include "recognition/fusion.h"
+#include "recognition/geometric_features.h"
 #include "recognition/scene_builder.h"
+#include "recognition/sift_features.h"
 
 namespace cogrec::recognition {
 namespace {
@@ -15,7 +20,7 @@ double MsSince(Clock::time_point start) {
 }
 
 // Stage order of RecognitionResult::timings.
-enum Stage { kContexts, kOctree, kSegmentation, kOcclusion, kObservation };
+enum Stage { kContexts, kOctree, kSegmentation, kOcclusion, kFeatures, kFusion, kObservation };
 
 }  // namespace
 
@@ -32,17 +37,36 @@ bool RecognizerParams::IsValid(std::string* error) const {
   return true;
 }
 
-Recognizer::Recognizer(const RecognizerParams& params) : params_(params) {
+Recognizer::Recognizer(const RecognizerParams& params, std::optional<ObjectModelSet> models,
+                       std::string target)
+    : params_(params), models_(std::move(models)), target_(std::move(target)) {
   std::string error;
   if (!params_.IsValid(&error)) throw InputError("RecognizerParams: " + error);
+  if (models_ && !models_->IsValid(&error)) throw InputError("object models: " + error);
+  if (models_ && models_->objects.size() < 2) {
+    throw InputError("object models: fusion needs at least two objects to compare");
+  }
+  if (!target_.empty()) {
+    if (!models_) throw InputError("target '" + target_ + "' given without object models");
+    const std::vector<std::string> names = models_->names();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == target_) target_model_ = static_cast<int>(i);
+    }
+    if (target_model_ < 0) {
+      std::string list;
+      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+      throw InputError("target '" + target_ + "' has no object model (models: " + list + ")");
+    }
+  }
 }
 
 RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
                                         const std::optional<RigidTransform>& X_WC,
                                         const std::optional<CameraIntrinsics>& intrinsics) const {
   RecognitionResult result;
-  result.timings = {{"contexts", 0.0}, {"octree", 0.0}, {"segmentation", 0.0},
-                    {"occlusion", 0.0}, {"observation", 0.0}};
+  result.timings = {{"contexts", 0.0},  {"octree", 0.0}, {"segmentation", 0.0},
+                    {"occlusion", 0.0}, {"features", 0.0}, {"fusion", 0.0},
+                    {"observation", 0.0}};
   auto start = Clock::now();
   const CameraIntrinsics K = intrinsics ? *intrinsics : FitIntrinsics(cloud);
   std::vector<Context> contexts = FindContexts(cloud, X_WC, params_.front_end.contexts);
@@ -81,11 +105,37 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
   }
   result.timings[kOcclusion].ms = MsSince(start);
 
-  // HOOK(features): a "features" timing here: per RecognizedObject, the geometric, colour and
-  // SIFT features of its segment (recognition/features*).
-  // HOOK(fusion): a "fusion" timing here: likelihoods per catalogue object, each scaled by
-  // ScaleLikelihood(l, object.confidence[f]), fused into posteriors (recognition/fusion*), then
-  // copied into observation.objects[k - 1].best_match / best_posterior / target_posterior.
+  // Features of every segment.
+  start = Clock::now();
+  for (RecognizedObject& object : result.objects) {
+    const ContextSegments& cs = result.front_end[object.context_index];
+    const ObjectSegment& segment = cs.segments[object.segment_index];
+    object.features.geometric = ComputeGeometricFeatures(cs.octree, segment, cs.context);
+    object.features.colour = ComputeColourFeatures(cloud, segment);
+    object.features.sift = ComputeSiftFeatures(cloud, segment);
+  }
+  result.timings[kFeatures].ms = MsSince(start);
+
+  // Fusion (equation 1): each feature's likelihoods pulled toward 0.5 by how much occlusion
+  // affects it, equiprobable priors over the models.
+  start = Clock::now();
+  if (models_) {
+    const std::size_t n = models_->objects.size();
+    const std::vector<double> priors(n, 1.0 / static_cast<double>(n));
+    for (RecognizedObject& object : result.objects) {
+      object.likelihoods = Likelihoods(*models_, object.features);
+      for (int k = 0; k < kFeatureRowCount; ++k) {
+        for (double& l : object.likelihoods.per_feature[k]) {
+          l = ScaleTowardHalf(l, object.confidence[k]);
+        }
+      }
+      object.posteriors = Posteriors(object.likelihoods, priors);
+      object.best_model = static_cast<int>(
+          std::max_element(object.posteriors.begin(), object.posteriors.end()) -
+          object.posteriors.begin());
+    }
+  }
+  result.timings[kFusion].ms = MsSince(start);
 
   start = Clock::now();
   result.world_known = X_WC.has_value();
@@ -93,6 +143,13 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
   if (X_WC) X = *X_WC;
   else if (!result.front_end.empty()) X = LevelledCameraFrame(result.front_end[0].context);
   result.observation = BuildSceneObservation(cloud, result.front_end, occlusion, X, K);
+  for (const RecognizedObject& object : result.objects) {
+    if (object.best_model < 0) continue;
+    ObservedObject& observed = result.observation.objects[object.id - 1];
+    observed.best_match = models_->objects[object.best_model].name;
+    observed.best_posterior = object.posteriors[object.best_model];
+    if (target_model_ >= 0) observed.target_posterior = object.posteriors[target_model_];
+  }
   result.segments_image.assign(cloud.size(), 0);
   for (const RecognizedObject& object : result.objects) {
     const ObjectSegment& segment =

@@ -10,6 +10,7 @@
 #include "core/pose.h"
 #include "core/scene_observation.h"
 #include "recognition/cloud_io.h"
+#include "recognition/feature_models.h"
 #include "recognition/front_end.h"
 #include "recognition/occlusion_boundary.h"
 
@@ -36,11 +37,14 @@ struct RecognizedObject {
   SegmentOcclusion occlusion;
   // FeatureConfidence of each Feature (index = static_cast<int>(Feature)).
   std::array<double, kFeatureCount> confidence{};
-  // HOOK(features): per-object features (recognition/features*, colour_features*,
-  // sift_features*) go here once written, e.g. the nine geometric numbers, the colour clusters
-  // and the SIFT keypoint count.
-  // HOOK(fusion): per-feature likelihoods scaled by `confidence` with ScaleLikelihood, and the
-  // posteriors of recognition/fusion*, go here.
+  // The nine geometric numbers, the colour clusters and the SIFT keypoints of its segment.
+  CandidateFeatures features;
+  // With object models: P(M_k | c = o_i) per feature row k (feature_models.h) and model i, each
+  // already scaled toward 0.5 by `confidence`, and the posterior of each model by equation (1)
+  // with equiprobable priors. Empty without models.
+  FeatureLikelihoods likelihoods;
+  std::vector<double> posteriors;
+  int best_model = -1;  // index of the highest posterior, -1 without models
 };
 
 struct RecognitionResult {
@@ -59,10 +63,15 @@ struct RecognitionResult {
 // and the SceneObservation the search gets. Plain to construct; Recognize keeps no state.
 class Recognizer {
  public:
-  // Throws InputError when params are invalid.
-  explicit Recognizer(const RecognizerParams& params = {});
+  // Throws InputError when params are invalid. Without `models`, objects are segmented,
+  // measured and their occlusion found, but not classified. `target`: the model whose posterior
+  // the observation reports (empty: none); it must be in `models`.
+  explicit Recognizer(const RecognizerParams& params = {},
+                      std::optional<ObjectModelSet> models = std::nullopt,
+                      std::string target = "");
 
   const RecognizerParams& params() const { return params_; }
+  const std::optional<ObjectModelSet>& models() const { return models_; }
 
   // cloud: organized, in the camera optical frame C. X_WC: the camera in the world when known.
   // intrinsics: the frame's; fitted from the cloud when absent (throws InputError when fewer than
@@ -73,6 +82,9 @@ class Recognizer {
 
  private:
   RecognizerParams params_;
+  std::optional<ObjectModelSet> models_;
+  std::string target_;
+  int target_model_ = -1;
 };
 
 }  // namespace cogrec::recognition

@@ -104,20 +104,21 @@ TEST_F(RecognizeCliTest, RecognizesARenderedFrame) {
   const RunResult render =
       RunCogrec("render worlds/homemate_room.yaml --seed 3 --out " + frame.string());
   ASSERT_EQ(render.status, 0) << render.stderr_text;
-  const RunResult run =
-      RunCogrec("recognize --frame " + frame.string() + " --target mug --out " + out_.string());
+  const RunResult run = RunCogrec("recognize --frame " + frame.string() + " --out " + out_.string());
   ASSERT_EQ(run.status, 0) << run.stderr_text;
   EXPECT_NE(run.stdout_text.find("wrote"), std::string::npos);
   const nlohmann::json json = ExpectOutput(640, 480);
   EXPECT_EQ(json["world_frame"], "world");
   EXPECT_GE(json["contexts"].size(), 1u);
   EXPECT_GE(json["objects"].size(), 3u);
-  EXPECT_EQ(json["target"], "mug");
+  // Every object is measured; without models none is classified.
   for (const nlohmann::json& object : json["objects"]) {
-    EXPECT_TRUE(object.contains("target_posterior"));
-    EXPECT_TRUE(object["target_posterior"].is_null());
+    EXPECT_GT(object["geometric_features"]["height_m"].get<double>(), 0.0);
+    EXPECT_TRUE(object["sift_keypoint_count"].is_number());
+    EXPECT_TRUE(object["colour_clusters"].is_array());
+    EXPECT_TRUE(object["best_match"].is_null());
   }
-  EXPECT_NE(json["note"].get<std::string>().find("not trained"), std::string::npos);
+  EXPECT_NE(json["note"].get<std::string>().find("no --models"), std::string::npos);
 
   // A second run replaces the previous output.
   const RunResult again = RunCogrec("recognize --frame " + frame.string() + " --out " + out_.string());
@@ -162,6 +163,11 @@ TEST_F(RecognizeCliTest, BadInputsAreOneLineErrors) {
   if (fs::exists(pcd)) {
     ExpectOneLineError("--cloud " + pcd.string() + " --models " + (root_ / "none.yaml").string(),
                        "none.yaml");
+    ExpectOneLineError("--cloud " + pcd.string() + " --target yellow_cup",
+                       "--target yellow_cup needs --models FILE");
+    std::ofstream(root_ / "garbage.json") << "{\"format\": \"something else\"}";
+    ExpectOneLineError("--cloud " + pcd.string() + " --models " + (root_ / "garbage.json").string(),
+                       "garbage.json");
   }
 }
 

@@ -9,3 +9,4 @@ cogrec_add_test(NAME scene_builder_test SOURCES scene_builder_test.cc LIBS cogre
 cogrec_add_test(NAME fusion_test SOURCES fusion_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME features_test SOURCES features_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME model_training_test SOURCES model_training_test.cc LIBS cogrec_recognition)
+cogrec_add_test(NAME recognizer_test SOURCES recognizer_test.cc LIBS cogrec_recognition cogrec_sim LABELS slow)

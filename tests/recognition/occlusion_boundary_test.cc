@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "recognition/fusion.h"
+
 #include "recognition/front_end.h"
 
 namespace cogrec::recognition {
@@ -102,12 +104,12 @@ TEST(LineOfSightTest, FollowsThePaperConstraints) {
   EXPECT_FALSE(IsOcclusionBoundary(MeasureLineOfSight(b_C, {0.0, 0.0, 1.2}), cell));
 }
 
-TEST(ScaleLikelihoodTest, MovesLinearlyTowardOneHalf) {
-  EXPECT_EQ(ScaleLikelihood(0.9, 0.0), 0.5);
-  EXPECT_EQ(ScaleLikelihood(0.1, 0.0), 0.5);
-  EXPECT_DOUBLE_EQ(ScaleLikelihood(0.9, 1.0), 0.9);
-  EXPECT_DOUBLE_EQ(ScaleLikelihood(0.9, 0.5), 0.7);
-  EXPECT_DOUBLE_EQ(ScaleLikelihood(0.2, 0.5), 0.35);
+TEST(ScaleTowardHalfTest, MovesLinearlyTowardOneHalf) {
+  EXPECT_EQ(ScaleTowardHalf(0.9, 0.0), 0.5);
+  EXPECT_EQ(ScaleTowardHalf(0.1, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(ScaleTowardHalf(0.9, 1.0), 0.9);
+  EXPECT_DOUBLE_EQ(ScaleTowardHalf(0.9, 0.5), 0.7);
+  EXPECT_DOUBLE_EQ(ScaleTowardHalf(0.2, 0.5), 0.35);
 }
 
 TEST(FeatureConfidenceTest, UnoccludedObjectKeepsFullConfidence) {
@@ -174,9 +176,9 @@ TEST_F(HalfHiddenTarget, GetsBoundaryCellsOnTheHiddenSideOnly) {
     EXPECT_LT(FeatureConfidence(f, s), 1.0) << ToString(f);
   }
   const double l = 0.9;
-  EXPECT_LT(ScaleLikelihood(l, FeatureConfidence(Feature::kVolume, s)), l);
-  EXPECT_GE(ScaleLikelihood(l, FeatureConfidence(Feature::kVolume, s)), 0.5);
-  EXPECT_EQ(ScaleLikelihood(l, FeatureConfidence(Feature::kHeight, s)), l);
+  EXPECT_LT(ScaleTowardHalf(l, FeatureConfidence(Feature::kVolume, s)), l);
+  EXPECT_GE(ScaleTowardHalf(l, FeatureConfidence(Feature::kVolume, s)), 0.5);
+  EXPECT_EQ(ScaleTowardHalf(l, FeatureConfidence(Feature::kHeight, s)), l);
 }
 
 TEST_F(HalfHiddenTarget, OccluderInFrontHasNoBoundaryCells) {

@@ -1,0 +1,85 @@
+// The recognizer end to end on a rendered room frame: every object is measured, and with object
+// models each is classified through equation (1) and its target posterior reaches the search.
+#include "recognition/recognizer.h"
+
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+#include "recognition/model_training.h"
+#include "sim/test_bench.h"
+
+namespace cogrec::recognition {
+namespace {
+
+class RecognizerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim::TestBench bench(
+        sim::LoadWorldConfig(COGREC_SOURCE_DIR "/worlds/homemate_room.yaml"), {});
+    const sim::RobotConfig& start = bench.world().robot;
+    frame_ = new RgbdFrame(bench.Capture({start.start_x_m, start.start_y_m, start.start_yaw_rad},
+                                         start.start_pan_rad, start.start_tilt_rad)
+                               .frame);
+  }
+  static void TearDownTestSuite() { delete frame_; }
+  static RgbdFrame* frame_;
+};
+RgbdFrame* RecognizerTest::frame_ = nullptr;
+
+TEST_F(RecognizerTest, MeasuresEveryObjectAndReportsEachStage) {
+  const RecognitionResult result =
+      Recognizer().Recognize(CloudFromFrame(*frame_), frame_->X_WC, frame_->rgb_intrinsics);
+  ASSERT_GE(result.objects.size(), 3u);
+  for (const RecognizedObject& object : result.objects) {
+    EXPECT_GT(object.features.geometric.height_m, 0.03);
+    EXPECT_TRUE(object.posteriors.empty()) << "no models, no classification";
+  }
+  for (const char* stage : {"contexts", "octree", "segmentation", "occlusion", "features",
+                            "fusion", "observation"}) {
+    bool found = false;
+    for (const StageTiming& t : result.timings) found |= t.stage == stage;
+    EXPECT_TRUE(found) << stage;
+  }
+}
+
+TEST_F(RecognizerTest, ClassifiesWithModelsAndSharesTheTargetPosterior) {
+  const OrganizedCloud cloud = CloudFromFrame(*frame_);
+  const RecognitionResult measured = Recognizer().Recognize(cloud, frame_->X_WC, frame_->rgb_intrinsics);
+  ASSERT_GE(measured.objects.size(), 2u);
+  // Models learnt from this very look of objects 1 and 2: each must then be recognised as itself.
+  ObjectModelSet models;
+  models.objects.push_back(FitObjectModel(
+      "first", std::vector<CandidateFeatures>{measured.objects[0].features}));
+  models.objects.push_back(FitObjectModel(
+      "second", std::vector<CandidateFeatures>{measured.objects[1].features}));
+  const RecognitionResult result =
+      Recognizer({}, models, "first").Recognize(cloud, frame_->X_WC, frame_->rgb_intrinsics);
+  ASSERT_EQ(result.objects.size(), measured.objects.size());
+  for (int k = 0; k < 2; ++k) {
+    const RecognizedObject& object = result.objects[k];
+    ASSERT_EQ(object.posteriors.size(), 2u);
+    EXPECT_EQ(object.best_model, k);
+    EXPECT_GT(object.posteriors[k], 0.5);
+    EXPECT_EQ(result.observation.objects[k].best_match, k == 0 ? "first" : "second");
+    EXPECT_DOUBLE_EQ(result.observation.objects[k].target_posterior, object.posteriors[0]);
+    // Occlusion pulls likelihoods toward 0.5, never past it.
+    for (const auto& row : object.likelihoods.per_feature) {
+      for (double l : row) {
+        EXPECT_GE(l, 0.0);
+        EXPECT_LE(l, 1.0);
+      }
+    }
+  }
+}
+
+TEST_F(RecognizerTest, ATargetWithoutAModelIsAnInputError) {
+  ObjectModelSet models;
+  models.objects.resize(2);
+  models.objects[0].name = "a";
+  models.objects[1].name = "b";
+  EXPECT_THROW(Recognizer({}, models, "yellow_cup"), InputError);
+  EXPECT_THROW(Recognizer({}, std::nullopt, "yellow_cup"), InputError);
+}
+
+}  // namespace
+}  // namespace cogrec::recognition
