@@ -74,9 +74,11 @@ TEST_F(RecognizerTest, ClassifiesWithModelsAndSharesTheTargetPosterior) {
 
 TEST_F(RecognizerTest, ATargetWithoutAModelIsAnInputError) {
   ObjectModelSet models;
-  models.objects.resize(2);
-  models.objects[0].name = "a";
-  models.objects[1].name = "b";
+  for (const char* name : {"a", "b"}) {
+    ObjectModel model;
+    model.name = std::string(name);
+    models.objects.push_back(std::move(model));
+  }
   EXPECT_THROW(Recognizer({}, models, "yellow_cup"), InputError);
   EXPECT_THROW(Recognizer({}, std::nullopt, "yellow_cup"), InputError);
 }
