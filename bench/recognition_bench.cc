@@ -4,6 +4,7 @@
 // segments; front_end: the three together, intrinsics fitted from the cloud.
 // BM_ClassicPclPipeline: the comparison (RANSAC plane, polygonal prism, Euclidean clusters).
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,8 @@
 #include "recognition/baseline_pipeline.h"
 #include "recognition/cloud_io.h"
 #include "recognition/front_end.h"
+#include "recognition/recognizer.h"
+#include "sim/test_bench.h"
 
 namespace cogrec::recognition {
 namespace {
@@ -75,6 +78,63 @@ BENCHMARK(BM_RecognizeSegmentation)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RecognizeFrontEnd)->Name("BM_Recognize/front_end")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClassicPclPipeline)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace cogrec::recognition
+
+// BM_Recognize/total/<frame>: the whole recognizer (front end, occlusion boundary cells, the
+// features of every object, the scene observation; fusion needs trained models and is not timed
+// here) on the mOSD frame and on a rendered frame of the HomeMate room from the robot's start,
+// with the time of each stage as counters [ms].
+namespace cogrec::recognition {
+namespace {
+
+struct RecognizerInput {
+  OrganizedCloud cloud;
+  std::optional<RigidTransform> X_WC;
+  std::optional<CameraIntrinsics> intrinsics;
+};
+
+const RecognizerInput* RoomFrame() {
+  static const std::unique_ptr<RecognizerInput> input = [] {
+    sim::TestBench bench(sim::LoadWorldConfig(COGREC_SOURCE_DIR "/worlds/homemate_room.yaml"), {});
+    const sim::RobotConfig& start = bench.world().robot;
+    const RgbdFrame frame = bench.Capture({start.start_x_m, start.start_y_m, start.start_yaw_rad},
+                                          start.start_pan_rad, start.start_tilt_rad)
+                                .frame;
+    return std::make_unique<RecognizerInput>(
+        RecognizerInput{CloudFromFrame(frame), frame.X_WC, frame.rgb_intrinsics});
+  }();
+  return input.get();
+}
+
+void BM_RecognizeTotal(benchmark::State& state, bool room) {
+  RecognizerInput mosd;
+  const RecognizerInput* input = nullptr;
+  if (room) {
+    input = RoomFrame();
+  } else {
+    const OrganizedCloud* cloud = Frame(state);
+    if (cloud == nullptr) return;
+    mosd.cloud = *cloud;
+    input = &mosd;
+  }
+  const Recognizer recognizer;
+  std::map<std::string, double> stage_ms;
+  for (auto _ : state) {
+    const RecognitionResult result = recognizer.Recognize(input->cloud, input->X_WC, input->intrinsics);
+    for (const StageTiming& t : result.timings) stage_ms[t.stage] += t.ms;
+    benchmark::DoNotOptimize(result.objects.size());
+  }
+  for (const auto& [stage, ms] : stage_ms) state.counters[stage + "_ms"] = ms / state.iterations();
+}
+
+BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd, false)
+    ->Name("BM_Recognize/total/mosd")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RecognizeTotal, room, true)
+    ->Name("BM_Recognize/total/room")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cogrec::recognition
