@@ -136,7 +136,7 @@ TEST_F(BoxOnTable, GivesTheBoxInTheWorld) {
   int labelled = 0;
   for (std::uint16_t k : result.segments_image) labelled += k == 1;
   EXPECT_EQ(labelled, result.front_end[0].segments[0].point_count);
-  ASSERT_EQ(result.timings.size(), 5u);
+  ASSERT_EQ(result.timings.size(), 7u);
   EXPECT_EQ(result.timings[0].stage, "contexts");
 }
 
