@@ -37,6 +37,7 @@ add_subdirectory(sim)
 add_subdirectory(search)
 add_subdirectory(recognition)
 add_subdirectory(errand)
+add_subdirectory(training)
 add_subdirectory(models)
 add_subdirectory(app)
 

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
       "recognize",
       "Recognize the objects of a frame or an organized PCD and write what the search gets");
   actions[recognize] = cogrec::app::AddRecognizeCommand(recognize);
+  CLI::App* train = app.add_subcommand(
+      "train", "Render each catalogue object on the test bench and learn its object models");
+  actions[train] = cogrec::app::AddTrainCommand(train);
 
   try {
     app.parse(argc, argv);

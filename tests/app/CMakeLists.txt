@@ -5,3 +5,7 @@ add_dependencies(cli_test cogrec)
 cogrec_add_test(NAME recognize_cli_test SOURCES recognize_cli_test.cc
   LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
 add_dependencies(recognize_cli_test cogrec)
+cogrec_add_test(NAME train_cli_test SOURCES train_cli_test.cc
+  LIBS cogrec_recognition LABELS slow)
+target_include_directories(train_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(train_cli_test cogrec)
