@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 Action AddRenderCommand(CLI::App* parent);
 Action AddRecognizeCommand(CLI::App* parent);
 Action AddTrainCommand(CLI::App* parent);
+Action AddCalibrateCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   CLI::App* train = app.add_subcommand(
       "train", "Render each catalogue object on the test bench and learn its object models");
   actions[train] = cogrec::app::AddTrainCommand(train);
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate",
+      "Measure the search's detection table d(c, s) from recognition runs on rendered frames");
+  actions[calibrate] = cogrec::app::AddCalibrateCommand(calibrate);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "training/solo_views.h"
 #include "recognition/cloud_io.h"
 #include "recognition/fusion.h"
 #include "recognition/recognizer.h"
@@ -58,25 +59,6 @@ bool CheckViewSet(const std::string& prefix, const std::vector<double>& distance
   return true;
 }
 
-// `base` with its room, first table and robot, `object` alone at the table centre and every
-// light scaled by `light_scale`.
-sim::WorldConfig SoloWorld(const sim::WorldConfig& base, const std::string& object,
-                           double light_scale, unsigned seed) {
-  sim::WorldConfig world = base;
-  world.tables = {base.tables.front()};
-  sim::ObjectConfig solo;
-  solo.name = object;
-  solo.model = object;
-  solo.placement.table = world.tables.front().name;
-  solo.placement.fixed_xy_m = world.tables.front().center_m;
-  solo.placement.fixed_yaw_rad = 0.0;
-  world.objects = {solo};
-  for (sim::LightConfig& light : world.lights) light.intensity *= light_scale;
-  world.ambient *= light_scale;
-  world.seed = seed;
-  return world;
-}
-
 // Throws InputError when the world has no table or an object is not in its catalogue.
 sim::Catalogue CheckObjects(const sim::WorldConfig& world, const std::vector<std::string>& objects) {
   if (world.tables.empty()) {
@@ -90,29 +72,6 @@ sim::Catalogue CheckObjects(const sim::WorldConfig& world, const std::vector<std
     if (!seen.insert(name).second) throw InputError("objects: '" + name + "' is listed twice");
   }
   return catalogue;
-}
-
-// The recognized object whose segment covers most of label 1 (the solo object), or nullptr.
-const RecognizedObject* MatchObject(const RecognitionResult& result,
-                                    const std::vector<std::uint16_t>& labels, TrainingView* view) {
-  COGREC_CHECK(result.segments_image.size() == labels.size(),
-               "segments and labels must share the RGB grid");
-  std::vector<int> overlap(result.objects.size() + 1, 0);
-  view->object_pixels = 0;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] != 1) continue;
-    ++view->object_pixels;
-    ++overlap[result.segments_image[i]];
-  }
-  // overlap[0] counts the object's pixels outside every segment.
-  int best = 0;
-  for (std::size_t k = 1; k < overlap.size(); ++k) {
-    if (overlap[k] > (best == 0 ? 0 : overlap[best])) best = static_cast<int>(k);
-  }
-  if (best == 0) return nullptr;
-  view->overlap_pixels = overlap[best];
-  view->segmented = true;
-  return &result.objects[best - 1];
 }
 
 using LookCallback =
@@ -168,7 +127,9 @@ void RenderLooks(const sim::WorldConfig& base_world, const std::string& object,
       const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
       const RecognitionResult result =
           recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);
-      const RecognizedObject* matched = MatchObject(result, frame.labels, &view);
+      const RecognizedObject* matched =
+          MatchSoloObject(result, frame.labels, &view.object_pixels, &view.overlap_pixels);
+      view.segmented = matched != nullptr;
       on_look(view, matched);
     }
   }

@@ -1,11 +1,13 @@
 cogrec_add_test(NAME cli_test SOURCES cli_test.cc
   LIBS cogrec_frame_io ${OpenCV_LIBS} pcl_common pcl_io LABELS slow)
-target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR} ${PCL_INCLUDE_DIRS})
+target_include_directories(cli_test PRIVATE ${PCL_INCLUDE_DIRS})
 add_dependencies(cli_test cogrec)
 cogrec_add_test(NAME recognize_cli_test SOURCES recognize_cli_test.cc
   LIBS nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
 add_dependencies(recognize_cli_test cogrec)
 cogrec_add_test(NAME train_cli_test SOURCES train_cli_test.cc
   LIBS cogrec_recognition LABELS slow)
-target_include_directories(train_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(train_cli_test cogrec)
+cogrec_add_test(NAME calibrate_cli_test SOURCES calibrate_cli_test.cc
+  LIBS cogrec_search LABELS slow)
+add_dependencies(calibrate_cli_test cogrec)

@@ -11,35 +11,15 @@
 #include <pcl/point_types.h>
 
 #include "frame_io/frame_dir.h"
+#include "tests/app/run_cogrec.h"
 
 namespace fs = std::filesystem;
 
 namespace cogrec {
 namespace {
 
-struct RunResult {
-  int status = -1;
-  std::string stdout_text;
-  std::string stderr_text;
-};
-
-// Runs the cogrec binary with `args` from the source root; captures both streams.
-RunResult RunCogrec(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("cogrec_cli_err_" + std::to_string(::getpid()));
-  const std::string command = std::string("cd ") + COGREC_SOURCE_DIR + " && " + COGREC_BIN_DIR +
-                              "/cogrec " + args + " 2> " + err.string();
-  RunResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.stdout_text.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err);
-  result.stderr_text.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err);
-  return result;
-}
+using testing::RunCogrec;
+using testing::RunResult;
 
 class RenderCliTest : public ::testing::Test {
  protected:

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "recognition/recognizer.h"
+#include "sim/world_config.h"
+
+namespace cogrec::training {
+
+// `base` with its room, first table (its top at `table_height_m` when given), robot, `object`
+// alone at the table centre and every light and the ambient level scaled by `light_scale`.
+sim::WorldConfig SoloWorld(const sim::WorldConfig& base, const std::string& object,
+                           double light_scale, unsigned seed,
+                           std::optional<double> table_height_m = std::nullopt);
+
+// The recognized object whose segment covers most pixels of label 1 (the solo object), or
+// nullptr when no segment touches it. `object_pixels` and `overlap_pixels`, when given, receive
+// the label's pixel count and the chosen segment's share of it.
+const recognition::RecognizedObject* MatchSoloObject(const recognition::RecognitionResult& result,
+                                                     const std::vector<std::uint16_t>& labels,
+                                                     int* object_pixels = nullptr,
+                                                     int* overlap_pixels = nullptr);
+
+}  // namespace cogrec::training
