@@ -13,6 +13,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "tests/recognition/ray_cast_scene.h"
+
 #include "core/camera_intrinsics.h"
 #include "core/input_error.h"
 #include "recognition/colour_features.h"
@@ -418,7 +420,7 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
   box.sift.ratio = 0.7;
   models.objects.push_back(ModelOf("empty", GeometricFeatures{}));
 
-  const std::string path = testing::TempDir() + "/features_test_models.json";
+  const std::string path = ::testing::TempDir() + "/features_test_models.json";
   WriteObjectModels(models, path);
   const ObjectModelSet read = ReadObjectModels(path);
   ASSERT_EQ(read.names(), models.names());
@@ -446,7 +448,7 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
 }
 
 TEST(FeatureModelsTest, ReadRejectsBadFiles) {
-  const std::string path = testing::TempDir() + "/features_test_bad.json";
+  const std::string path = ::testing::TempDir() + "/features_test_bad.json";
   auto expect_error = [&](const std::string& text, const std::string& fragment) {
     std::ofstream(path) << text;
     try {
@@ -461,59 +463,18 @@ TEST(FeatureModelsTest, ReadRejectsBadFiles) {
   expect_error(R"({"format": "x", "version": 1, "objects": []})", "format");
   expect_error(R"({"format": "cogrec_object_models", "version": 1, "objects": [], "extra": 1})",
                "extra: unknown key");
-  EXPECT_THROW(ReadObjectModels(testing::TempDir() + "/no_such_models.json"), InputError);
+  EXPECT_THROW(ReadObjectModels(::testing::TempDir() + "/no_such_models.json"), InputError);
 
   ObjectModelSet repeated{{ModelOf("a", GeometricFeatures{}), ModelOf("a", GeometricFeatures{})}};
   EXPECT_THROW(WriteObjectModels(repeated, path), InputError);
 }
 
-// A red box [lo_W, hi_W] on a 1 m x 1 m grey table top (z = 0 in W), ray-cast into an organized
-// cloud by a camera at eye_W looking at target_W.
-OrganizedCloud RayCastBoxOnTable(const Eigen::Vector3d& lo_W, const Eigen::Vector3d& hi_W,
-                                 const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W) {
-  const CameraIntrinsics K;
-  const Eigen::Vector3d z_C = (target_W - eye_W).normalized();
-  const Eigen::Vector3d x_C = z_C.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y_C = z_C.cross(x_C);
-  RigidTransform X_WC = RigidTransform::Identity();
-  X_WC.linear() << x_C, y_C, z_C;
-  X_WC.translation() = eye_W;
-  const RigidTransform X_CW = X_WC.inverse();
-  OrganizedCloud cloud;
-  cloud.width = K.width;
-  cloud.height = K.height;
-  cloud.p_C.assign(K.width * K.height, Eigen::Vector3f::Constant(std::nanf("")));
-  cloud.rgb.assign(3 * K.width * K.height, 128);
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      const Eigen::Vector3d ray_W = X_WC.linear() * K.Unproject(u, v, 1.0);
-      double best_t = std::numeric_limits<double>::infinity();
-      bool box = false;
-      const double t_table = -eye_W.z() / ray_W.z();
-      const Eigen::Vector3d on_table = eye_W + t_table * ray_W;
-      if (t_table > 0 && std::abs(on_table.x()) < 0.5 && std::abs(on_table.y()) < 0.5) {
-        best_t = t_table;
-      }
-      double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < 3; ++a) {
-        const double t0 = (lo_W[a] - eye_W[a]) / ray_W[a];
-        const double t1 = (hi_W[a] - eye_W[a]) / ray_W[a];
-        t_in = std::max(t_in, std::min(t0, t1));
-        t_out = std::min(t_out, std::max(t0, t1));
-      }
-      if (t_in <= t_out && t_in < best_t) best_t = t_in, box = true;
-      if (!std::isfinite(best_t)) continue;
-      const int i = v * K.width + u;
-      cloud.p_C[i] = (X_CW * (eye_W + best_t * ray_W)).cast<float>();
-      if (box) cloud.rgb[3 * i] = 220, cloud.rgb[3 * i + 1] = 30, cloud.rgb[3 * i + 2] = 30;
-    }
-  }
-  return cloud;
-}
-
 TEST(FeaturesFromFrontEndTest, RayCastBox) {
-  const OrganizedCloud cloud = RayCastBoxOnTable({-0.05, -0.03, 0.0}, {0.05, 0.03, 0.14},
-                                                 {0.25, -0.6, 0.55}, {0.0, 0.0, 0.07});
+  // A red box on a 1 m x 1 m grey table top.
+  const OrganizedCloud cloud =
+      testing::RayCast({testing::AxisBox({-0.05, -0.03, 0.0}, {0.05, 0.03, 0.14}, {220, 30, 30})},
+                       {0.25, -0.6, 0.55}, {0.0, 0.0, 0.07}, 0.5)
+          .cloud;
   const std::vector<ContextSegments> result = RunFrontEnd(cloud, std::nullopt, CameraIntrinsics{});
   ASSERT_EQ(result.size(), 1u);
   ASSERT_FALSE(result[0].segments.empty());

@@ -9,69 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/recognition/ray_cast_scene.h"
+
 #include "recognition/fusion.h"
 
 #include "recognition/front_end.h"
 
 namespace cogrec::recognition {
 namespace {
-
-struct Box {
-  Eigen::Vector3d lo_W, hi_W;
-};
-
-// A ray-cast organized cloud of boxes on a 1 m x 1 m table top (z = 0 in W), seen by a camera at
-// eye_W looking at target_W. labels: 0 none, 1 table, 2 + k box k.
-struct SyntheticScene {
-  OrganizedCloud cloud;
-  std::vector<int> labels;
-  RigidTransform X_WC;
-};
-
-SyntheticScene RayCast(const std::vector<Box>& boxes, const Eigen::Vector3d& eye_W,
-                       const Eigen::Vector3d& target_W) {
-  const CameraIntrinsics K;
-  SyntheticScene scene;
-  const Eigen::Vector3d z_C = (target_W - eye_W).normalized();
-  const Eigen::Vector3d x_C = z_C.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y_C = z_C.cross(x_C);
-  scene.X_WC = RigidTransform::Identity();
-  scene.X_WC.linear() << x_C, y_C, z_C;
-  scene.X_WC.translation() = eye_W;
-  const RigidTransform X_CW = scene.X_WC.inverse();
-  scene.cloud.width = K.width;
-  scene.cloud.height = K.height;
-  scene.cloud.p_C.assign(K.width * K.height, Eigen::Vector3f::Constant(std::nanf("")));
-  scene.cloud.rgb.assign(3 * K.width * K.height, 128);
-  scene.labels.assign(K.width * K.height, 0);
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      const Eigen::Vector3d ray_W = scene.X_WC.linear() * K.Unproject(u, v, 1.0);
-      double best_t = std::numeric_limits<double>::infinity();
-      int label = 0;
-      const double t_table = -eye_W.z() / ray_W.z();
-      const Eigen::Vector3d on_table = eye_W + t_table * ray_W;
-      if (t_table > 0 && std::abs(on_table.x()) < 0.5 && std::abs(on_table.y()) < 0.5) {
-        best_t = t_table, label = 1;
-      }
-      for (std::size_t k = 0; k < boxes.size(); ++k) {
-        double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 3; ++a) {
-          const double t0 = (boxes[k].lo_W[a] - eye_W[a]) / ray_W[a];
-          const double t1 = (boxes[k].hi_W[a] - eye_W[a]) / ray_W[a];
-          t_in = std::max(t_in, std::min(t0, t1));
-          t_out = std::min(t_out, std::max(t0, t1));
-        }
-        if (t_in <= t_out && t_in < best_t) best_t = t_in, label = 2 + static_cast<int>(k);
-      }
-      if (label == 0) continue;
-      const int i = v * K.width + u;
-      scene.cloud.p_C[i] = (X_CW * (eye_W + best_t * ray_W)).cast<float>();
-      scene.labels[i] = label;
-    }
-  }
-  return scene;
-}
 
 // The segment that covers most of label's pixels, or nullptr.
 const ObjectSegment* SegmentOf(const ContextSegments& context, const std::vector<int>& labels,
@@ -128,15 +73,16 @@ class HalfHiddenTarget : public ::testing::Test {
  protected:
   void SetUp() override {
     // The target behind; a taller occluder in front of its left half, as the camera sees it.
-    const std::vector<Box> boxes = {
-        {{-0.06, 0.05, 0.0}, {0.08, 0.15, 0.12}},
-        {{-0.25, -0.20, 0.0}, {0.0, -0.10, 0.36}},
+    const std::vector<testing::RayCastBox> boxes = {
+        testing::AxisBox({-0.06, 0.05, 0.0}, {0.08, 0.15, 0.12}),
+        testing::AxisBox({-0.25, -0.20, 0.0}, {0.0, -0.10, 0.36}),
     };
-    scene_ = RayCast(boxes, Eigen::Vector3d(0.1, -0.9, 0.7), Eigen::Vector3d(0.0, 0.05, 0.06));
+    scene_ = testing::RayCast(boxes, Eigen::Vector3d(0.1, -0.9, 0.7),
+                              Eigen::Vector3d(0.0, 0.05, 0.06), 0.5);
     result_ = RunFrontEnd(scene_.cloud, scene_.X_WC, CameraIntrinsics{});
   }
 
-  SyntheticScene scene_;
+  testing::SyntheticScene scene_;
   std::vector<ContextSegments> result_;
 };
 

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/recognition/ray_cast_scene.h"
+
 #include "recognition/front_end.h"
 #include "recognition/recognizer.h"
 
@@ -22,62 +24,6 @@ struct OrientedBox {
   double yaw_rad;
 };
 
-struct SyntheticScene {
-  OrganizedCloud cloud;
-  RigidTransform X_WC;
-};
-
-// Ray-cast organized cloud of boxes on a 1.2 m x 1.2 m table top, camera at eye_W looking at
-// target_W.
-SyntheticScene RayCast(const std::vector<OrientedBox>& boxes, const Eigen::Vector3d& eye_W,
-                       const Eigen::Vector3d& target_W) {
-  const CameraIntrinsics K;
-  SyntheticScene scene;
-  const Eigen::Vector3d z_C = (target_W - eye_W).normalized();
-  const Eigen::Vector3d x_C = z_C.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y_C = z_C.cross(x_C);
-  scene.X_WC = RigidTransform::Identity();
-  scene.X_WC.linear() << x_C, y_C, z_C;
-  scene.X_WC.translation() = eye_W;
-  const RigidTransform X_CW = scene.X_WC.inverse();
-  scene.cloud.width = K.width;
-  scene.cloud.height = K.height;
-  scene.cloud.p_C.assign(K.width * K.height, Eigen::Vector3f::Constant(std::nanf("")));
-  scene.cloud.rgb.assign(3 * K.width * K.height, 128);
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      const Eigen::Vector3d ray_W = scene.X_WC.linear() * K.Unproject(u, v, 1.0);
-      double best_t = std::numeric_limits<double>::infinity();
-      const double t_table = -eye_W.z() / ray_W.z();
-      const Eigen::Vector3d on_table = eye_W + t_table * ray_W;
-      if (t_table > 0 && std::abs(on_table.x()) < 0.6 && std::abs(on_table.y()) < 0.6) {
-        best_t = t_table;
-      }
-      for (const OrientedBox& box : boxes) {
-        // The ray in the box's frame B (origin at its foot's centre, x along its width).
-        const Eigen::Matrix3d R_BW =
-            Eigen::AngleAxisd(-box.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-        const Eigen::Vector3d eye_B =
-            R_BW * (eye_W - Eigen::Vector3d(box.center_xy_W.x(), box.center_xy_W.y(), 0.0));
-        const Eigen::Vector3d ray_B = R_BW * ray_W;
-        const Eigen::Vector3d lo(-box.size.x() / 2, -box.size.y() / 2, 0.0);
-        const Eigen::Vector3d hi(box.size.x() / 2, box.size.y() / 2, box.size.z());
-        double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 3; ++a) {
-          const double t0 = (lo[a] - eye_B[a]) / ray_B[a];
-          const double t1 = (hi[a] - eye_B[a]) / ray_B[a];
-          t_in = std::max(t_in, std::min(t0, t1));
-          t_out = std::min(t_out, std::max(t0, t1));
-        }
-        if (t_in <= t_out && t_in < best_t) best_t = t_in;
-      }
-      if (!std::isfinite(best_t)) continue;
-      scene.cloud.p_C[v * K.width + u] = (X_CW * (eye_W + best_t * ray_W)).cast<float>();
-    }
-  }
-  return scene;
-}
-
 // Yaw difference modulo a quarter turn [rad], with width and depth swapped accordingly.
 double YawError(double a, double b) {
   const double d = std::remainder(a - b, M_PI / 2.0);
@@ -88,11 +34,13 @@ class BoxOnTable : public ::testing::Test {
  protected:
   void SetUp() override {
     box_ = {{0.05, 0.1}, {0.16, 0.08, 0.12}, 30.0 * M_PI / 180.0};
-    scene_ = RayCast({box_}, Eigen::Vector3d(0.2, -0.7, 0.65), Eigen::Vector3d(0.0, 0.1, 0.05));
+    scene_ = testing::RayCast({testing::StandingBox(box_.center_xy_W, box_.size, box_.yaw_rad)},
+                              Eigen::Vector3d(0.2, -0.7, 0.65), Eigen::Vector3d(0.0, 0.1, 0.05),
+                              0.6);
   }
 
   OrientedBox box_;
-  SyntheticScene scene_;
+  testing::SyntheticScene scene_;
 };
 
 TEST_F(BoxOnTable, GivesTheBoxInTheWorld) {
