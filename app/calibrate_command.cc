@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +6,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "recognition/feature_models.h"
 #include "sim/world_config.h"
@@ -58,22 +57,12 @@ int RunCalibrate(const CalibrateFlags& flags) {
            posterior +
            ", over rendered looks; bins no look reached hold the nearest measured bin's rate."});
 
-  // Written beside the target and renamed over it: never a half-written file.
-  const fs::path target(flags.out);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging =
-      parent / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
-  try {
+  WriteAtomically(flags.out, OutputKind::kFile, [&](const fs::path& staging) {
     std::ofstream file(staging, std::ios::binary);
     file << text;
     file.close();
     if (!file) throw InputError(staging.string() + ": cannot write the detection table");
-    fs::rename(staging, target);
-  } catch (...) {
-    fs::remove(staging);
-    throw;
-  }
+  });
   for (const training::CalibrationBin& bin : report.bins) {
     if (bin.filled_from_nearest) {
       std::printf("%4.1f m %3.0f deg light %.1f: rate %.3f (no renderable view; nearest bin)\n",

@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/commands.h"
+#include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "frame_io/frame_dir.h"
 #include "recognition/cloud_io.h"
@@ -320,14 +319,7 @@ int RunRecognize(const RecognizeFlags& flags) {
   for (const recognition::StageTiming& t : result.timings) timings[t.stage] = t.ms, total += t.ms;
   timings["recognition_total"] = total;
 
-  const fs::path target(flags.out);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging =
-      parent / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  try {
+  WriteAtomically(flags.out, OutputKind::kDirectory, [&](const fs::path& staging) {
     cv::Mat segments(input.cloud.height, input.cloud.width, CV_16UC1,
                      const_cast<std::uint16_t*>(result.segments_image.data()));
     WriteImage(staging / "segments.png", segments);
@@ -338,12 +330,7 @@ int RunRecognize(const RecognizeFlags& flags) {
     out << json.dump(2) << "\n";
     out.close();
     if (!out) throw InputError((staging / "recognition.json").string() + ": cannot write");
-    if (fs::exists(target)) fs::remove_all(target);
-    fs::rename(staging, target);
-  } catch (...) {
-    fs::remove_all(staging);
-    throw;
-  }
+  });
   int occluded = 0;
   for (const ObservedObject& object : result.observation.objects) occluded += object.occluded;
   std::printf("wrote %s (%zu contexts, %zu objects, %d occluded; recognition %.1f ms)\n",

@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -7,6 +5,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "recognition/feature_models.h"
 #include "sim/catalogue.h"
@@ -50,19 +49,9 @@ int RunTrain(const TrainFlags& flags) {
   const recognition::ObjectModelSet models =
       training::TrainObjectModels(world, objects, params, &report);
 
-  // Written beside the target and renamed over it: never a half-written file.
-  const fs::path target(flags.out);
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging =
-      parent / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
-  try {
+  WriteAtomically(flags.out, OutputKind::kFile, [&](const fs::path& staging) {
     recognition::WriteObjectModels(models, staging.string());
-    fs::rename(staging, target);
-  } catch (...) {
-    fs::remove(staging);
-    throw;
-  }
+  });
   for (const std::string& object : objects) {
     std::printf("%-14s %3d views used, %3d without a segment, %3d poses skipped (base collides)\n",
                 object.c_str(), report.UsedViews(object), report.UnsegmentedViews(object),

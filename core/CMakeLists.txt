@@ -1,5 +1,6 @@
 # Shared value types (frame, intrinsics, poses), the robot backend interface and strict YAML reading.
 add_library(cogrec_core
+  atomic_output.cc
   camera_intrinsics.cc
   input_error.cc
   yaml_reader.cc

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +11,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "core/atomic_output.h"
 #include "core/input_error.h"
 
 namespace cogrec {
@@ -97,13 +97,7 @@ void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
                                                            fs::exists(target / "frame.json")))) {
     throw InputError(dir + ": exists and is not a frame directory; choose another --out");
   }
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging =
-      parent / ("." + target.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  try {
+  WriteAtomically(target, OutputKind::kDirectory, [&](const fs::path& staging) {
     const CameraIntrinsics& K = frame.rgb_intrinsics;
     const CameraIntrinsics& KD = frame.depth_intrinsics;
     const int W = K.width, H = K.height;
@@ -175,14 +169,7 @@ void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
     std::ofstream out(staging / "frame.json");
     out << json.dump(2) << "\n";
     if (!out) throw InputError((staging / "frame.json").string() + ": cannot write");
-    out.close();
-
-    if (fs::exists(target)) fs::remove_all(target);
-    fs::rename(staging, target);
-  } catch (...) {
-    fs::remove_all(staging);
-    throw;
-  }
+  });
 }
 
 RgbdFrame ReadFrameDir(const std::string& dir, std::vector<std::uint16_t>* labels,
