@@ -18,6 +18,15 @@ struct Plane {
   double Distance(const Eigen::Vector3d& p) const { return n.dot(p) + d; }
 };
 
+// With the pose known, a supporting surface lies at least this far below the camera [m]: the
+// camera cannot look down on a surface at or above its own height.
+constexpr double kMinCameraClearanceM = 0.1;
+
+// A supporting surface: at least kMinLevelShare of its points have a local normal within
+// kMaxPointTiltRad of the plane's.
+constexpr double kMaxPointTiltRad = 40.0 * 3.14159265358979 / 180.0;
+constexpr double kMinLevelShare = 0.5;
+
 double BandM(const ContextParams& params, double z_m) {
   return params.inlier_distance_m * std::max(1.0, z_m * z_m);
 }
@@ -38,6 +47,45 @@ Plane FitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<int
   plane.d = -plane.n.dot(mean);
   if (plane.d < 0.0) plane.n = -plane.n, plane.d = -plane.d;
   return plane;
+}
+
+// The plane with normal n (unit, pointing to the camera's side) through the median of the points'
+// heights along n: with gravity known, a table top is level, and a least-squares fit would be
+// tilted by the object bottoms and edges inside the inlier band.
+Plane FitLevelPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& which,
+                    const Eigen::Vector3d& n) {
+  std::vector<double> heights;
+  heights.reserve(which.size());
+  for (int i : which) heights.push_back(n.dot(points[i]));
+  auto mid = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
+  std::nth_element(heights.begin(), mid, heights.end());
+  Plane plane;
+  plane.n = n;
+  plane.d = -*mid;
+  return plane;
+}
+
+// Share of the points whose local surface normal (from their right and lower neighbours
+// `step_px` away in the organized cloud) lies within kMaxPointTiltRad of n. A table top's points
+// face up; a band of wall inside a level plane's inlier band at long range faces sideways.
+double LevelPointShare(const OrganizedCloud& cloud, const std::vector<int>& pixels,
+                       const Eigen::Vector3d& n, int step_px) {
+  const double cos_max = std::cos(kMaxPointTiltRad);
+  int measured = 0, level = 0;
+  for (int i : pixels) {
+    const int u = i % cloud.width, v = i / cloud.width;
+    if (u + step_px >= cloud.width || v + step_px >= cloud.height) continue;
+    const int right = i + step_px, down = i + step_px * cloud.width;
+    if (!cloud.IsValid(right) || !cloud.IsValid(down)) continue;
+    const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
+    const Eigen::Vector3d normal =
+        (cloud.p_C[right].cast<double>() - p).cross(cloud.p_C[down].cast<double>() - p);
+    const double norm = normal.norm();
+    if (norm < 1e-12) continue;
+    ++measured;
+    if (std::abs(normal.dot(n)) / norm >= cos_max) ++level;
+  }
+  return measured == 0 ? 0.0 : static_cast<double>(level) / measured;
 }
 
 // Andrew's monotone chain; counter-clockwise, no repeated first point.
@@ -83,6 +131,7 @@ bool ContextParams::IsValid(std::string* error) const {
     return fail("min_inlier_fraction: must be in (0, 1)");
   }
   if (max_contexts < 1) return fail("max_contexts: must be at least 1");
+  if (!(min_height_m >= 0.0)) return fail("min_height_m: must be >= 0");
   if (!(max_object_height_m > 0.0)) return fail("max_object_height_m: must be positive");
   return true;
 }
@@ -105,14 +154,23 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
   const int s = params.sample_stride_px;
   const int gw = (cloud.width + s - 1) / s, gh = (cloud.height + s - 1) / s;
 
-  // The sampled grid: grid cell -> sample index (-1 = no reading).
+  // The sampled grid: grid cell -> sample index (-1 = no reading). With the pose known, points
+  // that cannot lie on a supporting surface (below min_height_m, or too close under the camera's
+  // height to be looked down on) are left out, so that the share of inliers counts among the
+  // points that could.
   std::vector<Eigen::Vector3d> samples;
   std::vector<int> sample_pixel;
   std::vector<int> grid(static_cast<std::size_t>(gw) * gh, -1);
+  const double top_m = X_WC ? X_WC->translation().z() - kMinCameraClearanceM : 0.0;
   for (int gv = 0; gv < gh; ++gv) {
     for (int gu = 0; gu < gw; ++gu) {
       const int i = gv * s * cloud.width + gu * s;
       if (!cloud.IsValid(i)) continue;
+      if (X_WC) {
+        const double z_W = (*X_WC * cloud.p_C[i].cast<double>()).z();
+        const double band = BandM(params, cloud.p_C[i].z());
+        if (z_W < params.min_height_m - band || z_W > top_m + band) continue;
+      }
       grid[gv * gw + gu] = static_cast<int>(samples.size());
       samples.push_back(cloud.p_C[i].cast<double>());
       sample_pixel.push_back(i);
@@ -136,8 +194,13 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
     }
     if (static_cast<int>(free.size()) < min_inliers) break;
     auto acceptable = [&](const Plane& plane) {
+      if (X_WC) return plane.n.dot(*up_C) >= cos_tilt && plane.d >= kMinCameraClearanceM;
       if (up_C) return plane.n.dot(*up_C) >= cos_tilt;
       return -plane.n.y() >= params.min_image_up_component;
+    };
+    // With gravity known planes are fitted level; otherwise by least squares.
+    auto fit = [&](const std::vector<int>& which) {
+      return X_WC ? FitLevelPlane(samples, which, *up_C) : FitPlane(samples, which);
     };
     auto count_inliers = [&](const Plane& plane, std::vector<int>* inliers) {
       int count = 0;
@@ -174,7 +237,7 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
     for (int round = 0; round < 2; ++round) {
       inliers.clear();
       count_inliers(best, &inliers);
-      const Plane refined = FitPlane(samples, inliers);
+      const Plane refined = fit(inliers);
       if (acceptable(refined)) best = refined;
     }
     inliers.clear();
@@ -214,7 +277,15 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
       continue;
     }
     for (int k : best_members) taken[k] = 1;
-    const Plane plane = FitPlane(samples, best_members);
+    // The component's own plane: a piece of a tilted or vertical surface (a wall meeting the
+    // floor, a band of wall inside a level plane's inlier band at long range) can hold the most
+    // inliers of an acceptable plane and still not be one; its least-squares plane tells.
+    const Plane plane = fit(best_members);
+    if (!acceptable(plane) || (X_WC && !acceptable(FitPlane(samples, best_members)))) continue;
+    std::vector<int> member_pixels;
+    member_pixels.reserve(best_members.size());
+    for (int k : best_members) member_pixels.push_back(sample_pixel[k]);
+    if (LevelPointShare(cloud, member_pixels, plane.n, 2 * s) < kMinLevelShare) continue;
     // A plane inside an earlier context's volume of interest is the top of an object on it.
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (int k : best_members) centre += samples[k];
@@ -224,6 +295,7 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
       return h > 0.0 && h < c.max_object_height_m && c.HullContains(c.ToPlaneFrame(centre).head<2>());
     });
     if (on_an_object) continue;
+    if (X_WC && (*X_WC * centre).z() < params.min_height_m) continue;
     if (!up_C) up_C = plane.n;
 
     Context context;

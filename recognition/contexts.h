@@ -29,6 +29,11 @@ struct ContextParams {
   // A context needs at least this share of the sampled valid points.
   double min_inlier_fraction = 0.03;
   int max_contexts = 3;
+  // With a known camera pose: planes whose centre lies lower than this above the world's z = 0
+  // (the floor) are not contexts [m]. The floor is not where the target is searched for, and its
+  // segments (table legs, wall skirting) cost time; floor obstacles are found apart from contexts.
+  // 0 keeps every plane.
+  double min_height_m = 0.2;
   // The volume of interest spans from the inlier band up to this height above the plane [m].
   double max_object_height_m = 0.4;
   std::uint64_t seed = 1;
@@ -65,8 +70,13 @@ struct Context {
 };
 
 // Finds up to params.max_contexts horizontal planes, largest first. With X_WC, "horizontal" is
-// measured against gravity (-z of W); without it, the dominant plane the camera looks down on
-// sets up, and further planes must be parallel to it. An empty result means no table was seen.
+// measured against gravity (-z of W): planes are fitted level (through the median height of
+// their inliers), must lie between params.min_height_m above the floor (W's z = 0) and 10 cm
+// below the camera, and only points in that height band are sampled; without X_WC, the dominant
+// plane the camera looks down on sets up, and further planes must be parallel to it. Either way
+// the inliers' largest connected piece must itself fit a plane within max_tilt_rad, and half of
+// its points must have a local normal within 40 degrees of the plane's (a band of wall inside a
+// plane's inlier band at long range has neither). An empty result means no table was seen.
 // Throws InputError when params are invalid.
 std::vector<Context> FindContexts(const OrganizedCloud& cloud,
                                   const std::optional<RigidTransform>& X_WC,

@@ -10,3 +10,5 @@ cogrec_add_test(NAME fusion_test SOURCES fusion_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME features_test SOURCES features_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME model_training_test SOURCES model_training_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME recognizer_test SOURCES recognizer_test.cc LIBS cogrec_recognition cogrec_sim LABELS slow)
+cogrec_add_test(NAME contexts_test SOURCES contexts_test.cc LIBS cogrec_recognition cogrec_sim
+  LABELS slow)

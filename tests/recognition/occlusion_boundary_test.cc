@@ -79,7 +79,7 @@ class HalfHiddenTarget : public ::testing::Test {
     };
     scene_ = testing::RayCast(boxes, Eigen::Vector3d(0.1, -0.9, 0.7),
                               Eigen::Vector3d(0.0, 0.05, 0.06), 0.5);
-    result_ = RunFrontEnd(scene_.cloud, scene_.X_WC, CameraIntrinsics{});
+    result_ = RunFrontEnd(scene_.cloud, scene_.X_WC, CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
   }
 
   testing::SyntheticScene scene_;
@@ -162,7 +162,7 @@ TEST_F(HalfHiddenTarget, UnknownDepthBesideTheMaskIsNotAnOccluder) {
     }
   }
   const std::vector<ContextSegments> shadowed_result =
-      RunFrontEnd(shadowed, scene_.X_WC, CameraIntrinsics{});
+      RunFrontEnd(shadowed, scene_.X_WC, CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
   ASSERT_EQ(shadowed_result.size(), 1u);
   const ContextSegments& shadowed_context = shadowed_result[0];
   const ObjectSegment* shadowed_target = SegmentOf(shadowed_context, scene_.labels, 2);

@@ -14,8 +14,17 @@
 #include "core/camera_intrinsics.h"
 #include "core/pose.h"
 #include "recognition/cloud_io.h"
+#include "recognition/front_end.h"
 
 namespace cogrec::recognition::testing {
+
+// The scenes' W has the table top at z = 0, not the floor: front-end parameters that keep planes
+// that low as contexts (ContextParams::min_height_m assumes W's z = 0 is the floor).
+inline FrontEndParams TableAtZeroFrontEnd() {
+  FrontEndParams params;
+  params.contexts.min_height_m = 0.0;
+  return params;
+}
 
 // A box given by its corners lo_B, hi_B in its own frame B, placed at X_WB.
 struct RayCastBox {

@@ -43,9 +43,15 @@ class BoxOnTable : public ::testing::Test {
   testing::SyntheticScene scene_;
 };
 
+RecognizerParams TableAtZeroParams() {
+  RecognizerParams params;
+  params.front_end = testing::TableAtZeroFrontEnd();
+  return params;
+}
+
 TEST_F(BoxOnTable, GivesTheBoxInTheWorld) {
-  const RecognitionResult result = Recognizer().Recognize(scene_.cloud, scene_.X_WC,
-                                                          CameraIntrinsics{});
+  const RecognitionResult result = Recognizer(TableAtZeroParams()).Recognize(
+      scene_.cloud, scene_.X_WC, CameraIntrinsics{});
   ASSERT_EQ(result.observation.objects.size(), 1u);
   EXPECT_TRUE(result.world_known);
   const ObservedObject& object = result.observation.objects[0];

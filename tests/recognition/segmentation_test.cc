@@ -48,7 +48,7 @@ TEST_P(TwoTouchingBoxes, DISABLED_GiveTwoSegments) {
   const bool with_pose = GetParam();
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, with_pose ? std::optional(scene.X_WC) : std::nullopt,
-                  CameraIntrinsics{});
+                  CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
   ASSERT_EQ(result.size(), 1u);
   EXPECT_EQ(result[0].segments.size(), 2u);
   EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
