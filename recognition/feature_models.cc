@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -114,20 +115,6 @@ double ColourModel::Likelihood(const std::vector<ColourCluster>& measured) const
   return Floored(weights > 0.0 ? weighted / weights : 0.0);
 }
 
-double SiftModel::Likelihood(const SiftFeatures& measured) const {
-  if (measured.descriptors.rows() == 0 || bank.rows() < 2) return 0.5;
-  cv::BFMatcher matcher(cv::NORM_L2);
-  std::vector<std::vector<cv::DMatch>> matches;
-  matcher.knnMatch(AsCvMat(measured.descriptors), AsCvMat(bank), matches, 2);
-  int matched = 0;
-  for (const std::vector<cv::DMatch>& m : matches) {
-    if (m.size() == 2 && m[0].distance < ratio * m[1].distance) ++matched;
-  }
-  const double share =
-      static_cast<double>(matched) / static_cast<double>(measured.descriptors.rows());
-  return kLikelihoodFloor + (1.0 - kLikelihoodFloor) * std::min(1.0, share / full_match_fraction);
-}
-
 std::vector<std::string> ObjectModelSet::names() const {
   std::vector<std::string> result;
   for (const ObjectModel& o : objects) result.push_back(o.name);
@@ -184,7 +171,53 @@ FeatureLikelihoods Likelihoods(const ObjectModelSet& models, const CandidateFeat
       result.per_feature[k][i] = o.geometric[k].Likelihood(geometric[k]);
     }
     result.per_feature[kColourFeatureRow][i] = o.colour.Likelihood(measured.colour);
-    result.per_feature[kSiftFeatureRow][i] = o.sift.Likelihood(measured.sift);
+  }
+  result.per_feature[kSiftFeatureRow] = SiftLikelihoods(models, measured.sift);
+  return result;
+}
+
+std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured) {
+  const std::size_t n_objects = models.objects.size();
+  std::vector<double> result(n_objects, 0.5);
+  const int n_measured = static_cast<int>(measured.descriptors.rows());
+  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
+  if (n_measured == 0 ||
+      std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) {
+    return result;
+  }
+  // nearest[i][d]: distance from measured descriptor d to its nearest neighbour in bank i. The
+  // union's nearest neighbour and the nearest of any other object follow from these minima.
+  const cv::Mat query = AsCvMat(measured.descriptors);
+  std::vector<std::vector<float>> nearest(
+      n_objects, std::vector<float>(n_measured, std::numeric_limits<float>::infinity()));
+  for (std::size_t i = 0; i < n_objects; ++i) {
+    if (!has_bank(models.objects[i])) continue;
+    cv::BFMatcher matcher(cv::NORM_L2);
+    std::vector<cv::DMatch> matches;
+    matcher.match(query, AsCvMat(models.objects[i].sift.bank), matches);
+    for (const cv::DMatch& m : matches) nearest[i][m.queryIdx] = m.distance;
+  }
+  std::vector<int> votes(n_objects, 0);
+  for (int d = 0; d < n_measured; ++d) {
+    std::size_t best = 0;
+    float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
+    for (std::size_t i = 0; i < n_objects; ++i) {
+      if (nearest[i][d] < d1) {
+        d2 = d1;
+        d1 = nearest[i][d];
+        best = i;
+      } else if (nearest[i][d] < d2) {
+        d2 = nearest[i][d];
+      }
+    }
+    if (d1 < models.objects[best].sift.ratio * d2) ++votes[best];
+  }
+  for (std::size_t i = 0; i < n_objects; ++i) {
+    if (!has_bank(models.objects[i])) continue;
+    const SiftModel& sift = models.objects[i].sift;
+    const double share = static_cast<double>(votes[i]) / static_cast<double>(n_measured);
+    result[i] = kLikelihoodFloor +
+                (1.0 - kLikelihoodFloor) * std::min(1.0, share / sift.full_match_fraction);
   }
   return result;
 }

@@ -39,17 +39,15 @@ struct ColourModel {
   double Likelihood(const std::vector<ColourCluster>& measured) const;
 };
 
-// A bank of an object's SIFT descriptors. A measured descriptor matches when its nearest bank
-// descriptor is closer than ratio times the second nearest (Lowe's test, cv::BFMatcher, L2); the
-// likelihood is kLikelihoodFloor + (1 - kLikelihoodFloor) min(1, matched share /
-// full_match_fraction). 0.5 when nothing was measured or the bank holds fewer than two
-// descriptors.
+// A bank of an object's SIFT descriptors, matched together with every other object's bank by
+// SiftLikelihoods() below.
 struct SiftModel {
   SiftDescriptors bank;
-  double ratio = 0.8;
+  // Lowe's ratio, applied when this object's bank holds a measured descriptor's nearest
+  // neighbour.
+  double ratio = 0.75;
+  // Share of the measured descriptors voting for this object at which its likelihood reaches 1.
   double full_match_fraction = 0.3;
-
-  double Likelihood(const SiftFeatures& measured) const;
 };
 
 struct ObjectModel {
@@ -84,8 +82,19 @@ inline constexpr int kColourFeatureRow = GeometricFeatures::kCount;
 inline constexpr int kSiftFeatureRow = GeometricFeatures::kCount + 1;
 inline constexpr int kFeatureRowCount = GeometricFeatures::kCount + 2;
 
-// P(M_k | c = o_i) of every feature k under every object model i, objects in the set's order.
-// Throws InputError when the set is invalid.
+// P(M_SIFT | c = o_i) of every object i of the set, in its order. Each measured descriptor is
+// matched against the union of all banks (cv::BFMatcher, L2) and votes for at most one object:
+// the object o whose bank holds its nearest neighbour, when that is closer than o's ratio times
+// the nearest descriptor of any other object (Lowe's test across objects, so that descriptors
+// that several objects share vote for none). The likelihood is kLikelihoodFloor +
+// (1 - kLikelihoodFloor) min(1, votes_i / measured count / full_match_fraction_i). 0.5 for every
+// object when nothing was measured or fewer than two objects have a descriptor, and for an object
+// whose bank is empty. Does not validate the set.
+std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured);
+
+// P(M_k | c = o_i) of every feature k under every object model i, objects in the set's order:
+// GaussianModel and ColourModel per object, SiftLikelihoods() over the set. Throws InputError
+// when the set is invalid.
 FeatureLikelihoods Likelihoods(const ObjectModelSet& models, const CandidateFeatures& measured);
 
 // JSON files ({"format": "cogrec_object_models", "version": 1, "objects": [...]}). Write throws

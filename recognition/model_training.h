@@ -10,10 +10,13 @@ namespace cogrec::recognition {
 
 struct ModelTrainingParams {
   // Floors on the learned sigma of each geometric number, in its own units (order of
-  // GeometricFeatures::AsArray()): about the Kinect's depth noise at 2 m and one 7 mm cell, so
-  // that an object seen alike from every training view does not get an impossibly sharp model.
+  // GeometricFeatures::AsArray()), so that an object seen alike from every training view does
+  // not get an impossibly sharp model: lengths 4 mm, about the Kinect's depth noise at 1.7 m and
+  // under one 5 mm octree cell. Half the former floors (8 mm ...); chosen on views that no test
+  // scores (seeds 3 and 4, 1.0 / 1.2 / 1.5 m, 7 and 9 azimuths), where 0.3, 0.4, 0.5, 0.625 and
+  // 1 times the former floors gave 83, 84, 85, 82, 81 of 88 views at posterior >= 0.9.
   std::array<double, GeometricFeatures::kCount> min_geometric_sigma = {
-      0.008, 0.0015, 0.05, 0.008, 0.008, 0.008, 0.008, 0.0002, 0.05};
+      0.004, 0.00075, 0.025, 0.004, 0.004, 0.004, 0.004, 0.0001, 0.025};
   // Descriptors kept in an object's SIFT bank, taken evenly over the training views.
   int max_sift_descriptors = 400;
 

@@ -363,18 +363,56 @@ TEST(FeatureModelsTest, ColourLikelihoodMatchesBestClusterAndWrapsHue) {
   EXPECT_DOUBLE_EQ(ColourModel{}.Likelihood({red}), 0.5);
 }
 
-TEST(FeatureModelsTest, SiftLikelihoodFromRatioTestMatches) {
+ObjectModel SiftOnlyModel(const std::string& name, const SiftDescriptors& bank) {
+  ObjectModel model;
+  model.name = name;
+  model.sift.bank = bank;
+  return model;
+}
+
+TEST(FeatureModelsTest, SiftDescriptorsVoteForTheObjectWhoseBankMatches) {
   const OrganizedCloud image = TexturedImage();
   const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
   const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
   ASSERT_GE(left.count(), 10);
   ASSERT_GE(right.count(), 10);
-  const SiftModel model{.bank = left.descriptors};
-  EXPECT_GT(model.Likelihood(left), 0.99);
-  EXPECT_LT(model.Likelihood(right), model.Likelihood(left));
-  EXPECT_GE(model.Likelihood(right), kLikelihoodFloor);
-  EXPECT_DOUBLE_EQ(model.Likelihood(SiftFeatures{}), 0.5);
-  EXPECT_DOUBLE_EQ(SiftModel{}.Likelihood(left), 0.5);
+  const ObjectModelSet models{{SiftOnlyModel("left", left.descriptors),
+                               SiftOnlyModel("right", right.descriptors),
+                               SiftOnlyModel("plain", SiftDescriptors())}};
+  const std::vector<double> l = SiftLikelihoods(models, left);
+  ASSERT_EQ(l.size(), 3u);
+  EXPECT_GT(l[0], 0.99);
+  EXPECT_LT(l[1], l[0]);
+  EXPECT_GE(l[1], kLikelihoodFloor);
+  // No bank: no evidence either way.
+  EXPECT_DOUBLE_EQ(l[2], 0.5);
+  const std::vector<double> r = SiftLikelihoods(models, right);
+  EXPECT_GT(r[1], 0.99);
+  EXPECT_LT(r[0], r[1]);
+  EXPECT_EQ(SiftLikelihoods(models, SiftFeatures{}), std::vector<double>(3, 0.5));
+  // One bank alone leaves no rival for the ratio test.
+  const ObjectModelSet alone{{SiftOnlyModel("left", left.descriptors),
+                              SiftOnlyModel("plain", SiftDescriptors())}};
+  EXPECT_EQ(SiftLikelihoods(alone, left), std::vector<double>(2, 0.5));
+}
+
+// Descriptors that two objects share are no evidence for either: matched bank by bank, each
+// would take every vote.
+TEST(FeatureModelsTest, SiftDescriptorsSharedByTwoObjectsVoteForNeither) {
+  const OrganizedCloud image = TexturedImage();
+  const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
+  const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
+  const ObjectModelSet models{{SiftOnlyModel("left", left.descriptors),
+                               SiftOnlyModel("left_copy", left.descriptors),
+                               SiftOnlyModel("right", right.descriptors)}};
+  const std::vector<double> l = SiftLikelihoods(models, left);
+  EXPECT_DOUBLE_EQ(l[0], kLikelihoodFloor);
+  EXPECT_DOUBLE_EQ(l[1], kLikelihoodFloor);
+  EXPECT_LT(l[2], 0.5);
+  CandidateFeatures measured;
+  measured.sift = left;
+  const FeatureLikelihoods fused = Likelihoods(models, measured);
+  EXPECT_EQ(fused.per_feature[kSiftFeatureRow], l);
 }
 
 // A model centred on measured geometric features, with 1 cm / 10 % sigmas.
