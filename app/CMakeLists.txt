@@ -4,8 +4,22 @@ add_executable(cogrec
   main.cc
   recognize_command.cc
   render_command.cc
+  run_command.cc
   train_command.cc
 )
 target_include_directories(cogrec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
   CLI11::CLI11 ${OpenCV_LIBS})
+target_link_libraries(cogrec PRIVATE cogrec_errand)
+
+# The object models `cogrec run` uses by default: trained on the test bench by `cogrec train`
+# (about 20 s on two cores), again whenever the binary, the catalogue or the training world change.
+set(COGREC_OBJECT_MODELS ${CMAKE_BINARY_DIR}/models/object_models.json)
+add_custom_command(OUTPUT ${COGREC_OBJECT_MODELS}
+  COMMAND cogrec train --world ${PROJECT_SOURCE_DIR}/worlds/homemate_room.yaml
+    --out ${COGREC_OBJECT_MODELS}
+  DEPENDS cogrec ${PROJECT_SOURCE_DIR}/models/catalogue.yaml
+    ${PROJECT_SOURCE_DIR}/worlds/homemate_room.yaml
+  COMMENT "Training the object models on the test bench (cogrec train)"
+  VERBATIM)
+add_custom_target(object_models ALL DEPENDS ${COGREC_OBJECT_MODELS})

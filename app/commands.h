@@ -14,5 +14,6 @@ Action AddRenderCommand(CLI::App* parent);
 Action AddRecognizeCommand(CLI::App* parent);
 Action AddTrainCommand(CLI::App* parent);
 Action AddCalibrateCommand(CLI::App* parent);
+Action AddRunCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show every subcommand's help");
   std::map<CLI::App*, cogrec::app::Action> actions;
+  CLI::App* run = app.add_subcommand(
+      "run", "Run an errand scenario on the simulated robot and write a report");
+  actions[run] = cogrec::app::AddRunCommand(run);
   CLI::App* render = app.add_subcommand(
       "render", "Render one Kinect frame of a world from a robot pose and write it to a directory");
   actions[render] = cogrec::app::AddRenderCommand(render);

@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "errand/pictures.h"
 #include "frame_io/frame_dir.h"
 #include "recognition/cloud_io.h"
 #include "recognition/feature_models.h"
@@ -252,51 +253,6 @@ void WriteImage(const fs::path& path, const cv::Mat& image) {
   if (!cv::imwrite(path.string(), image)) throw InputError(path.string() + ": cannot write");
 }
 
-// RGB with each object tinted and outlined in its own colour, its id at its centroid, and its
-// occlusion boundary cells as red rings.
-cv::Mat DrawPreview(const recognition::OrganizedCloud& cloud,
-                    const recognition::RecognitionResult& result) {
-  const int W = cloud.width, H = cloud.height;
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(cloud.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  auto colour_of = [](int k) {
-    static const cv::Vec3b kPalette[] = {{255, 160, 0},  {0, 220, 0},    {255, 0, 200},
-                                         {0, 200, 255},  {255, 255, 0},  {120, 80, 255},
-                                         {0, 128, 255},  {200, 255, 120}};
-    return kPalette[(k - 1) % 8];
-  };
-  const std::vector<std::uint16_t>& seg = result.segments_image;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int k = seg[v * W + u];
-      if (k == 0) continue;
-      const bool edge = u == 0 || v == 0 || u == W - 1 || v == H - 1 || seg[v * W + u - 1] != k ||
-                        seg[v * W + u + 1] != k || seg[(v - 1) * W + u] != k ||
-                        seg[(v + 1) * W + u] != k;
-      cv::Vec3b& p = bgr.at<cv::Vec3b>(v, u);
-      const cv::Vec3b c = colour_of(k);
-      for (int ch = 0; ch < 3; ++ch) p[ch] = edge ? c[ch] : static_cast<std::uint8_t>((p[ch] + c[ch]) / 2);
-    }
-  }
-  const CameraIntrinsics& K = result.observation.intrinsics;
-  for (const recognition::RecognizedObject& object : result.objects) {
-    const recognition::ContextSegments& context = result.front_end[object.context_index];
-    for (const recognition::OcclusionBoundaryCell& cell : object.occlusion.cells) {
-      const Eigen::Vector2d uv = K.Project(cell.p_C);
-      cv::circle(bgr, cv::Point(std::lround(uv.x()), std::lround(uv.y())), 2,
-                 cv::Scalar(0, 0, 255), 1);
-    }
-    const Eigen::Vector3d& centroid = context.segments[object.segment_index].centroid_C;
-    if (centroid.z() > 0.0) {
-      const Eigen::Vector2d uv = K.Project(centroid);
-      cv::putText(bgr, std::to_string(object.id), cv::Point(std::lround(uv.x()), std::lround(uv.y())),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(255, 255, 255), 2);
-    }
-  }
-  return bgr;
-}
-
 int RunRecognize(const RecognizeFlags& flags) {
   CheckFlags(flags);
   const auto read_start = Clock::now();
@@ -323,7 +279,9 @@ int RunRecognize(const RecognizeFlags& flags) {
     cv::Mat segments(input.cloud.height, input.cloud.width, CV_16UC1,
                      const_cast<std::uint16_t*>(result.segments_image.data()));
     WriteImage(staging / "segments.png", segments);
-    WriteImage(staging / "segments_preview.png", DrawPreview(input.cloud, result));
+    WriteImage(staging / "segments_preview.png",
+               errand::DrawSegments(input.cloud.rgb, input.cloud.width, input.cloud.height,
+                                    result));
     timings["write"] = MsSince(write_start);
     json["timings_ms"] = timings;
     std::ofstream out(staging / "recognition.json");

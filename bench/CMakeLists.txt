@@ -1,9 +1,11 @@
 # All benchmarks of the project in one Google Benchmark binary: build/bin/cogrec_bench.
 add_executable(cogrec_bench
+  errand_bench.cc
   recognition_bench.cc
   render_bench.cc
   search_bench.cc
 )
 target_include_directories(cogrec_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cogrec_bench PRIVATE COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cogrec_bench PRIVATE cogrec_sim cogrec_search cogrec_recognition benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(cogrec_bench PRIVATE cogrec_errand cogrec_sim cogrec_search cogrec_recognition benchmark::benchmark benchmark::benchmark_main)
+add_dependencies(cogrec_bench object_models)

@@ -8,6 +8,9 @@
 
 namespace cogrec::errand {
 
+std::string DefaultDetectionModelPath() { return COGREC_DEFAULT_DETECTION_MODEL; }
+std::string DefaultObjectModelsPath() { return COGREC_DEFAULT_OBJECT_MODELS; }
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader top = YamlReader::LoadFile(path);
   Scenario scenario;
@@ -20,6 +23,19 @@ Scenario LoadScenario(const std::string& path) {
   if (seed < 0) top.Fail("seed", "must be zero or positive");
   scenario.seed = static_cast<unsigned>(seed);
   scenario.search = search::ReadSearchParams(top.OptionalMap("search"));
+  scenario.detection_model_path =
+      top.Has("detection_model") ? top.ExistingPath("detection_model") : DefaultDetectionModelPath();
+  const YamlReader recognition = top.OptionalMap("recognition");
+  recognition::RecognizerParams& r = scenario.recognition;
+  r.front_end.octree.cell_size_m =
+      recognition.PositiveNumber("octree_cell_size_m", r.front_end.octree.cell_size_m);
+  r.front_end.contexts.max_contexts =
+      recognition.Integer("max_contexts", r.front_end.contexts.max_contexts);
+  r.front_end.contexts.min_height_m =
+      recognition.NonNegativeNumber("min_context_height_m", r.front_end.contexts.min_height_m);
+  recognition.Finish();
+  std::string error;
+  if (!r.IsValid(&error)) top.Fail("recognition", error);
   top.Finish();
 
   // The target must be an object the bench and the recognizer know.

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "recognition/recognizer.h"
 #include "search/search_params.h"
 #include "sim/world_config.h"
 
@@ -17,7 +18,15 @@ struct Scenario {
   double light_scale = 1.0;  // multiplies every light of the world and its ambient level
   unsigned seed = 1;
   search::SearchParams search;  // planner, its params and the stop rules (max_poses = budget)
+  recognition::RecognizerParams recognition;
+  std::string detection_model_path;  // the search's detection table d(c, s)
 };
+
+// The detection table a scenario uses when it names none: the provisional one of this source
+// tree (search/detection_model_provisional.yaml).
+std::string DefaultDetectionModelPath();
+// The object models the build trains (`ninja -C build object_models`), used when none are given.
+std::string DefaultObjectModelsPath();
 
 // Loads and validates a scenario and the world it names. Throws InputError naming the file, the
 // key and the rule (unknown key, unknown target or planner, missing world file, ...) before

@@ -9,26 +9,15 @@
 #include "core/input_error.h"
 
 namespace cogrec {
-namespace {
-
-void Caption(cv::Mat* image, const std::string& text) {
+void CaptionImage(cv::Mat* image, const std::string& text) {
   cv::putText(*image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 3, cv::LINE_AA);
   cv::putText(*image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {255, 255, 255}, 1,
               cv::LINE_AA);
 }
 
-}  // namespace
-
-void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
-                       const std::vector<std::uint16_t>& labels) {
+cv::Mat DepthFalseColour(const RgbdFrame& frame) {
   const int W = frame.rgb_intrinsics.width;
   const int H = frame.rgb_intrinsics.height;
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  Caption(&bgr, "RGB");
-
-  // Depth between 0.5 and 4.5 m on the jet colour map, near = red.
   cv::Mat depth_u8(H, W, CV_8UC1);
   cv::Mat valid(H, W, CV_8UC1);
   for (int i = 0; i < W * H; ++i) {
@@ -41,7 +30,20 @@ void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
   cv::Mat depth_colour;
   cv::applyColorMap(depth_u8, depth_colour, cv::COLORMAP_JET);
   depth_colour.setTo(cv::Scalar(0, 0, 0), ~valid);
-  Caption(&depth_colour, "depth registered (0.5 m red .. 4.5 m blue, black: no reading)");
+  return depth_colour;
+}
+
+void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
+                       const std::vector<std::uint16_t>& labels) {
+  const int W = frame.rgb_intrinsics.width;
+  const int H = frame.rgb_intrinsics.height;
+  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  CaptionImage(&bgr, "RGB");
+
+  cv::Mat depth_colour = DepthFalseColour(frame);
+  CaptionImage(&depth_colour, "depth registered (0.5 m red .. 4.5 m blue, black: no reading)");
 
   std::vector<cv::Mat> panels = {bgr, depth_colour};
   if (!labels.empty()) {
@@ -54,7 +56,7 @@ void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
       cv::cvtColor(hsv, out, cv::COLOR_HSV2BGR);
       label_colour.at<cv::Vec3b>(i / W, i % W) = out.at<cv::Vec3b>(0, 0);
     }
-    Caption(&label_colour, "instance labels");
+    CaptionImage(&label_colour, "instance labels");
     panels.push_back(label_colour);
   }
   cv::Mat preview;

@@ -4,12 +4,21 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "core/rgbd_frame.h"
 
 namespace cogrec {
 
 // Writes a picture of a frame for people: RGB | depth in false colour (near red, far blue,
 // black = no reading) | instance labels (when given), side by side, each 640 x 480 with a caption.
+// Registered depth between 0.5 and 4.5 m on the jet colour map (near red, far blue), black where
+// there is no reading; BGR, on the RGB grid.
+cv::Mat DepthFalseColour(const RgbdFrame& frame);
+
+// Writes `text` at the top left of an image, white on a black outline.
+void CaptionImage(cv::Mat* image, const std::string& text);
+
 void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
                        const std::vector<std::uint16_t>& labels);
 

@@ -72,6 +72,7 @@ class Recognizer {
 
   const RecognizerParams& params() const { return params_; }
   const std::optional<ObjectModelSet>& models() const { return models_; }
+  const std::string& target() const { return target_; }
 
   // cloud: organized, in the camera optical frame C. X_WC: the camera in the world when known.
   // intrinsics: the frame's; fitted from the cloud when absent (throws InputError when fewer than

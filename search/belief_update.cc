@@ -178,6 +178,7 @@ LookSummary ApplyLook(const SceneObservation& observation, const std::vector<dou
       p[c] = p_old[c] * (1.0 - d[c]);
     } else {
       ++summary.occluded;
+      if (InViewAndRange(camera, observation.X_WC, q)) summary.occluded_in_view.push_back(c);
       p[c] = p_old[c];
     }
     after += p[c];

@@ -33,6 +33,9 @@ struct LookSummary {
   int seen_empty = 0;       // in view, not hidden, their line of sight reached observed surface
   int inside_objects = 0;   // inside a registered (non-candidate) box: cannot hold the target
   int occluded = 0;         // neither: keep their (renormalised) probability
+  // The occluded cells that are in the camera's field of view and range: the occluded area this
+  // look found (paper section 3.3), as indices into the search space.
+  std::vector<int> occluded_in_view;
   int candidate_cells = 0;  // inside a candidate's box
   // Probability that the target is in Ω and was missed by this look: sum p (1 - d) over the cells
   // that can hold it, before renormalisation.

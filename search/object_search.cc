@@ -88,6 +88,11 @@ PlanningContext ObjectSearch::Context() const {
   return context;
 }
 
+double ObjectSearch::UtilityOf(const RigidTransform& X_WC) const {
+  if (space_.empty()) return 0.0;
+  return UtilityReference(space_, occlusion_.get(), detection_, algorithm_, light_, camera_, X_WC);
+}
+
 PlanResult ObjectSearch::PlanNextPose() {
   PlanResult result;
   if (status_ == PlanStatus::kPoseFound && looks_ >= params_.stop.max_poses) {

@@ -50,6 +50,9 @@ class ObjectSearch {
   double remaining_mass() const { return remaining_mass_; }
   int looks() const { return looks_; }
   PlanningContext Context() const;
+  // u(s) = sum p(c) d(c, s) of a look from X_WC with the current belief, registered boxes and
+  // light (the reference sum, cell by cell).
+  double UtilityOf(const RigidTransform& X_WC) const;
 
  private:
   void RebuildActions();

@@ -21,6 +21,11 @@ class RobotModel {
   RigidTransform X_WRgb(const RigidTransform& X_WB, double pan_rad, double tilt_rad) const;
   RigidTransform X_WDepth(const RigidTransform& X_WB, double pan_rad, double tilt_rad) const;
 
+  // Joint origins and the RGB optical centre in base_link at zero pan and tilt [m], for
+  // kinematic summaries such as the search's camera model.
+  Eigen::Vector3d pan_origin_B() const { return X_BPan_.translation(); }
+  Eigen::Vector3d tilt_origin_B() const { return (X_BPan_ * X_PanTilt_).translation(); }
+  Eigen::Vector3d rgb_origin_B() const { return (X_BPan_ * X_PanTilt_ * X_TiltRgb_).translation(); }
   double base_radius_m() const { return base_radius_m_; }
   double base_height_m() const { return base_height_m_; }
   // Top of the highest box, cylinder or sphere collision geometry at pan = tilt = 0, above

@@ -44,7 +44,10 @@ TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
   std::vector<RenderInstance> instances;
   AddFurniture(world_, renderer_.get(), &instances);
   std::map<std::string, int> mesh_ids;
-  for (const auto& [name, mesh] : meshes) mesh_ids[name] = renderer_->AddMesh(mesh);
+  for (const auto& [name, mesh] : meshes) {
+    mesh_ids[name] = renderer_->AddMesh(mesh);
+    mesh_centre_O_[name] = 0.5 * (mesh.BoundsMin() + mesh.BoundsMax()).cast<double>();
+  }
   for (const SettledObject& object : physics_->objects()) {
     instances.push_back(
         {mesh_ids.at(object.model), object.X_WO, static_cast<std::uint16_t>(object.label_id)});
@@ -54,6 +57,10 @@ TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
 }
 
 TestBench::~TestBench() = default;
+
+Eigen::Vector3d TestBench::ObjectCentreW(const SettledObject& object) const {
+  return object.X_WO * mesh_centre_O_.at(object.model);
+}
 
 void TestBench::RenderViews(const BasePose2d& base, double pan_rad, double tilt_rad,
                             Views* views, RigidTransform* X_WC, RigidTransform* X_WD) {

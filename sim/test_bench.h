@@ -49,6 +49,8 @@ class TestBench {
   const KinectModel& kinect() const { return kinect_; }
   const Renderer& renderer() const { return *renderer_; }
   unsigned seed() const { return seed_; }
+  // Ground truth for evaluators: the centre of an object's mesh bounding box in the world [m].
+  Eigen::Vector3d ObjectCentreW(const SettledObject& object) const;
 
   // Renders the Kinect for a base pose and pan/tilt [rad]. Frame k of the bench draws its noise
   // from (seed, k): the same sequence of captures gives the same frames.
@@ -74,6 +76,7 @@ class TestBench {
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<Renderer> renderer_;
   std::uint64_t frame_count_ = 0;
+  std::map<std::string, Eigen::Vector3d> mesh_centre_O_;  // bounding-box centre per model
 };
 
 }  // namespace cogrec::sim

@@ -1,5 +1,8 @@
-# The room of worlds/homemate_room.yaml with the yellow cup moved to the table's near corner, in
-# plain view from the robot's start. Keep the rest in step with homemate_room.yaml.
+# The room of worlds/homemate_room.yaml with the yellow cup moved to the table's near (south-west)
+# corner and the robot starting in front of it, 0.85 m away, so that the cup is in plain view of
+# the first look. (From the corner start of homemate_room.yaml, 1.4 m away and seen at a grazing
+# angle, one look gave the cup a posterior of 0.28 to 0.79: in view, but not confirmed.)
+# Keep the rest in step with homemate_room.yaml.
 # Schema: docs/world_schema.md. World frame: origin at a floor corner, x along the width, y along
 # the length, z up; lengths [m], angles [deg].
 seed: 7
@@ -21,11 +24,8 @@ tables:
     top_thickness_m: 0.03
     rgb: [0.6, 0.45, 0.3]
 
-# The cup sits on the line from the robot's start to the table centre (heading 63.4 deg), with a
-# cereal box 11 cm in front of it and a larger one 11.5 cm behind it, both turned face-on to that
-# line: it is hidden from the start corner and from the far (north-east) side, fully visible from
-# the south-east side of the table (around x 1.9, y 1.4) and partly from the east and west.
-# Table top spans x [0.8, 1.4], y [1.5, 2.1]; every object stays >= 2 cm from its neighbours and
+# The clutter of homemate_room.yaml; the cup is on the near corner instead of between the two
+# cereal boxes. Table top spans x [0.8, 1.4], y [1.5, 2.1]; every object stays >= 2 cm from its neighbours and
 # >= 4 cm inside the table edge.
 objects:
   - model: yellow_cup
@@ -63,8 +63,9 @@ lights:
 
 robot:
   urdf: ../models/robot/homemate.urdf
-  # In the corner, facing the table centre: atan2(1.8 - 0.4, 1.1 - 0.4) = 63.4 deg.
-  start: {x_m: 0.4, y_m: 0.4, yaw_deg: 63.4}
+  # In front of the table's near corner, facing the table centre:
+  # atan2(1.8 - 0.85, 1.1 - 0.5) = 57.7 deg.
+  start: {x_m: 0.5, y_m: 0.85, yaw_deg: 57.7}
   pan_deg: 0
   # Negative looks down.
   tilt_deg: -18

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "errand/errand_loop.h"
+#include "errand/scenario.h"
+#include "recognition/feature_models.h"
+#include "search/camera_model.h"
+#include "search/search_world.h"
+#include "sim/catalogue.h"
+#include "sim/gl/gl_context.h"
+#include "sim/robot_model.h"
+
+namespace cogrec::errand {
+
+// A scenario run on the simulated robot: the test bench of the scenario's world, the SimBackend,
+// the recognizer with trained models, the errand loop, and afterwards the evaluator, which alone
+// reads ground truth from the bench.
+
+// What the search knows, from the world file, the catalogue and the URDF (the search never reads
+// sim/): tables with their ids in world-file order, the target's contexts from the catalogue's
+// found_on, the head kinematics, limits and field of view.
+search::SearchWorld SearchWorldOf(const sim::WorldConfig& world);
+search::TargetPrior TargetPriorOf(const sim::WorldConfig& world, const sim::Catalogue& catalogue,
+                                  const std::string& target);
+search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntrinsics& rgb,
+                                  double min_range_m, double max_range_m);
+
+struct RunOptions {
+  std::optional<std::string> planner;  // overrides the scenario's
+  std::optional<unsigned> seed;        // overrides the scenario's
+  sim::GlContextKind context = sim::GlContextKind::kOsmesa;
+  std::string models_path;  // object models from `cogrec train`
+  // Report directory, written whole or not at all; empty writes none.
+  std::string out_dir;
+  // One line per pose on stderr.
+  bool progress = false;
+};
+
+struct RunOutcome {
+  ErrandResult result;
+  std::string planner;
+  unsigned seed = 0;
+  std::optional<Eigen::Vector3d> truth_W;  // the target's centre, when it is in the world
+  std::optional<double> error_m;           // |estimate - truth| when found and present
+  double wall_time_s = 0.0;                // the whole run, report included
+  nlohmann::json json;                     // result.json
+};
+
+// Runs `scenario`. Throws InputError on bad options or files (models missing, a planner name
+// unknown), GlContextError when the GL context cannot start.
+RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace cogrec::errand

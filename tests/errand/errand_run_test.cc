@@ -1,0 +1,105 @@
+// The errand loop end to end on the simulated robot (issue 5): the paper's case study, the cup in
+// plain view, the cup absent, determinism. Each run renders every frame with the full Kinect model.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "errand/scenario.h"
+#include "errand/scenario_run.h"
+
+namespace cogrec::errand {
+namespace {
+
+RunOutcome RunNamed(const std::string& scenario_file, const std::string& planner = "") {
+  const std::string models = DefaultObjectModelsPath();
+  if (!std::filesystem::is_regular_file(models)) {
+    ADD_FAILURE() << models << " is missing: it is built by the object_models target";
+  }
+  RunOptions options;
+  options.models_path = models;
+  if (!planner.empty()) options.planner = planner;
+  return RunScenario(LoadScenario(std::string(COGREC_SOURCE_DIR) + "/scenarios/" + scenario_file),
+                     options);
+}
+
+TEST(CaseStudyTest, ProposedFindsTheCupBehindTheBoxesWithinThreePoses) {
+  const RunOutcome run = RunNamed("paper_case_study.yaml");
+  ASSERT_TRUE(run.result.found) << run.result.message;
+  EXPECT_LE(run.result.steps.size(), 3u);
+  ASSERT_GE(run.result.steps.size(), 2u);
+  // The start corner does not see the cup: the first pose does not confirm it.
+  EXPECT_LT(run.result.steps.front().target_posterior, 0.9);
+  ASSERT_TRUE(run.error_m.has_value());
+  EXPECT_LE(*run.error_m, 0.05);
+  // The first look registers the boxes and finds occluded area behind them.
+  EXPECT_GT(run.result.steps.front().objects, 0);
+  EXPECT_GT(run.result.steps.front().occluded_cells, 0);
+  RecordProperty("poses", static_cast<int>(run.result.steps.size()));
+  RecordProperty("error_mm", static_cast<int>(*run.error_m * 1000));
+}
+
+TEST(CaseStudyTest, OcclusionBlindPlannerNeedsNoFewerPoses) {
+  const RunOutcome proposed = RunNamed("paper_case_study.yaml");
+  const RunOutcome blind = RunNamed("paper_case_study.yaml", "occlusion_blind");
+  ASSERT_TRUE(proposed.result.found);
+  RecordProperty("occlusion_blind",
+                 std::string(blind.result.found ? "found" : "not found") + " after " +
+                     std::to_string(blind.result.steps.size()) + " poses");
+  std::printf("occlusion_blind: %s after %zu poses; proposed: found after %zu\n",
+              blind.result.found ? "found" : "not found", blind.result.steps.size(),
+              proposed.result.steps.size());
+  // Not finding the cup counts as needing more poses than any budget.
+  if (blind.result.found) {
+    EXPECT_LE(proposed.result.steps.size(), blind.result.steps.size());
+  }
+}
+
+TEST(ErrandScenarioTest, CupInPlainViewIsFoundAtTheFirstPose) {
+  const RunOutcome run = RunNamed("cup_in_plain_view.yaml");
+  ASSERT_TRUE(run.result.found) << run.result.message;
+  EXPECT_EQ(run.result.steps.size(), 1u);
+  EXPECT_EQ(run.result.path_length_m, 0.0);
+  ASSERT_TRUE(run.error_m.has_value());
+  EXPECT_LE(*run.error_m, 0.05);
+}
+
+TEST(ErrandScenarioTest, DimLightRunEndsWithinTheBudget) {
+  const RunOutcome run = RunNamed("dim_light.yaml");
+  EXPECT_NE(run.result.status, search::PlanStatus::kPoseFound);
+  EXPECT_LE(run.result.steps.size(), 6u);
+  RecordProperty("dim_light", std::string(run.result.found ? "found" : "not found") + " after " +
+                                  std::to_string(run.result.steps.size()) + " poses");
+  if (run.result.found) {
+    EXPECT_LE(*run.error_m, 0.05);
+  }
+}
+
+TEST(ErrandScenarioTest, CupAbsentEndsNotFoundWithinTheBudget) {
+  const int budget =
+      LoadScenario(std::string(COGREC_SOURCE_DIR) + "/scenarios/cup_absent.yaml")
+          .search.stop.max_poses;
+  const RunOutcome run = RunNamed("cup_absent.yaml");
+  EXPECT_FALSE(run.result.found);
+  EXPECT_FALSE(run.result.estimate_W.has_value());
+  EXPECT_LE(static_cast<int>(run.result.steps.size()), budget);
+  EXPECT_NE(run.result.status, search::PlanStatus::kPoseFound);
+  EXPECT_NE(run.result.status, search::PlanStatus::kTargetConfirmed);
+  EXPECT_FALSE(run.truth_W.has_value());
+}
+
+TEST(ErrandScenarioTest, SameSeedSameResult) {
+  RunOutcome a = RunNamed("paper_case_study.yaml");
+  RunOutcome b = RunNamed("paper_case_study.yaml");
+  for (RunOutcome* run : {&a, &b}) {
+    run->json.erase("wall_time_s");
+    for (auto& step : run->json["steps"]) {
+      for (const char* key : {"capture_ms", "recognition_ms", "planning_ms"}) step.erase(key);
+    }
+  }
+  EXPECT_EQ(a.json.dump(), b.json.dump());
+}
+
+}  // namespace
+}  // namespace cogrec::errand
