@@ -8,7 +8,6 @@
 #include "app/commands.h"
 #include "core/input_error.h"
 #include "frame_io/frame_dir.h"
-#include "frame_io/preview.h"
 #include "sim/sim_backend.h"
 #include "sim/test_bench.h"
 #include "sim/world_config.h"
@@ -81,7 +80,6 @@ int RunRender(const RenderFlags& flags) {
   }
   metadata["objects"] = objects;
   WriteFrameDir(flags.out, frame, robot.last_labels(), metadata);
-  WriteFramePreview(flags.out + "/preview.png", frame, robot.last_labels());
   std::printf("wrote %s (%s; objects in view: %s)\n", flags.out.c_str(),
               bench.renderer().context_description().c_str(),
               in_view.empty() ? "none" : in_view.c_str());

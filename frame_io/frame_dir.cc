@@ -13,6 +13,7 @@
 
 #include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "frame_io/preview.h"
 
 namespace cogrec {
 namespace fs = std::filesystem;
@@ -151,6 +152,7 @@ void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
       cv::Mat label_image(H, W, CV_16UC1, const_cast<std::uint16_t*>(labels.data()));
       WriteImage(staging / "labels.png", label_image);
     }
+    WriteFramePreview((staging / "preview.png").string(), frame, labels);
     if (pcl::io::savePCDFileBinaryCompressed((staging / "cloud.pcd").string(), cloud) != 0) {
       throw InputError((staging / "cloud.pcd").string() + ": cannot write");
     }

@@ -18,6 +18,7 @@ namespace cogrec {
 //   labels.png          16-bit instance ids on the rgb grid, 0 = no object (simulated frames only)
 //   cloud.pcd           organized XYZRGB in the RGB optical frame [m], NaN = no reading
 //   frame.json          intrinsics, X_WC and X_WD (4 x 4 row-major), plus `metadata`
+//   preview.png         for people: RGB | depth in false colour | labels (WriteFramePreview)
 // The directory appears whole or not at all: it is written beside `dir` and renamed into place.
 // An existing `dir` is replaced only when it holds a previous frame (a frame.json); otherwise
 // InputError. `labels` may be empty.
