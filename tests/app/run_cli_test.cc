@@ -68,6 +68,19 @@ TEST_F(RunCliTest, CaseStudyWritesTheReport) {
   EXPECT_EQ(images, 2 + 3 * poses);
 }
 
+TEST_F(RunCliTest, CupAbsentCompletesNotFoundWithStatusZero) {
+  const fs::path out = dir_ / "absent";
+  const auto run = RunCogrec("run scenarios/cup_absent.yaml --quiet --out " + out.string());
+  EXPECT_EQ(run.status, 0) << run.stderr_text;
+  EXPECT_EQ(run.stderr_text, "");
+  EXPECT_NE(run.stdout_text.find("not found"), std::string::npos) << run.stdout_text;
+  const nlohmann::json result = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  EXPECT_FALSE(result.at("found").get<bool>());
+  EXPECT_TRUE(result.at("estimate_m").is_null());
+  EXPECT_TRUE(result.at("truth_m").is_null());
+  EXPECT_LE(result.at("poses").get<int>(), 6);  // the scenario's budget
+}
+
 TEST_F(RunCliTest, UnknownPlannerIsOneLineAndWritesNothing) {
   const fs::path out = dir_ / "none";
   const auto run =
