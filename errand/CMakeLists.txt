@@ -15,5 +15,5 @@ target_link_libraries(cogrec_errand
   PUBLIC cogrec_errand_loop cogrec_core cogrec_search cogrec_sim cogrec_frame_io
     nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_compile_definitions(cogrec_errand PRIVATE
-  COGREC_DEFAULT_DETECTION_MODEL="${PROJECT_SOURCE_DIR}/search/detection_model_provisional.yaml"
+  COGREC_DEFAULT_DETECTION_MODEL="${PROJECT_SOURCE_DIR}/search/detection_model.yaml"
   COGREC_DEFAULT_OBJECT_MODELS="${CMAKE_BINARY_DIR}/models/object_models.json")

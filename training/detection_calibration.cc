@@ -97,8 +97,8 @@ bool CalibrationParams::IsValid(std::string* error) const {
                 List(light_bins));
   }
   if (azimuths < 1) return fail("azimuths: must be at least 1, got " + std::to_string(azimuths));
-  if (!(confirm_posterior >= 0.0 && confirm_posterior <= 1.0)) {
-    return fail("confirm_posterior: must be in [0, 1], got " + Number(confirm_posterior));
+  if (!(min_posterior >= 0.0 && min_posterior <= 1.0)) {
+    return fail("min_posterior: must be in [0, 1], got " + Number(min_posterior));
   }
   if (!(min_table_height_m > 0.0 && max_table_height_m > min_table_height_m)) {
     return fail("min_table_height_m, max_table_height_m: must satisfy 0 < min < max, got " +
@@ -198,12 +198,7 @@ search::DetectionModel CalibrateDetection(const sim::WorldConfig& base_world,
           bin.mean_distance_m += (p_WTarget - p_WC).norm();
           bin.mean_angle_deg += search::ViewingAngleRad(p_WC, p_WTarget) / kDegToRad;
           if (matched == nullptr) continue;
-          const auto best = std::max_element(matched->posteriors.begin(),
-                                             matched->posteriors.end());
-          if (best - matched->posteriors.begin() == truth - names.begin() &&
-              *best >= params.confirm_posterior) {
-            ++bin.detected;
-          }
+          if (matched->posteriors[truth - names.begin()] >= params.min_posterior) ++bin.detected;
         }
         if (bin.rendered > 0) {
           bin.mean_distance_m /= bin.rendered;

@@ -18,13 +18,18 @@ struct CalibrationParams {
   // camera to the target's mid-height [m]; the viewing angle is that line of sight below the
   // horizontal [deg], as search::ViewingAngleRad measures it; light is the factor on every light
   // and the ambient level of the world (1 = as in the file, the well-lit end of the table).
-  std::vector<double> distance_bins_m = {0.8, 1.5, 2.2, 3.0, 4.0};
-  std::vector<double> angle_bins_deg = {0, 30, 60, 90};
+  // The angles this robot can reach (its tilt stops at 60 deg) and the distances the Kinect
+  // covers; steep angles at long range are out of reach (the table would be below the floor) and
+  // take the nearest measured bin.
+  std::vector<double> distance_bins_m = {0.9, 1.2, 1.6, 2.2, 3.0, 4.0};
+  std::vector<double> angle_bins_deg = {0, 10, 20, 30, 45, 60};
   std::vector<double> light_bins = {0.2, 0.6, 1.0};
   // Base positions evenly around the table per bin, the first on the side of the robot start.
   int azimuths = 4;
-  // A look counts as a detection when the best match is the target with at least this posterior.
-  double confirm_posterior = 0.9;
+  // A look detects the target when the target's segment has at least this posterior of being
+  // the target: the errand loop's candidate threshold (errand::ErrandParams), so that d(c, s) is
+  // the chance that one look makes the target a candidate the search follows up.
+  double min_posterior = 0.05;
   // The table is raised or lowered to set the viewing angle; heights outside this range [m]
   // leave the bin without a renderable view.
   double min_table_height_m = 0.1;

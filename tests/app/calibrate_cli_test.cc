@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "errand/scenario.h"
 #include "search/detection_model.h"
 #include "tests/app/run_cogrec.h"
 
@@ -109,6 +111,41 @@ TEST_F(CalibrateCliTest, BadInputIsOneClearLine) {
                      "azimuths: must be at least 1");
   ExpectOneLineError("--models " + models_->string() + " --context vulkan",
                      "--context: unknown GL context 'vulkan'");
+}
+
+// search/detection_model.yaml is what `cogrec calibrate`, run as its `source:` line says on the
+// models this build trained, writes today; regenerate it with scripts/regenerate-detection-table.
+TEST(ShippedDetectionTable, IsCurrent) {
+  const fs::path shipped = fs::path(COGREC_SOURCE_DIR) / "search" / "detection_model.yaml";
+  const std::string text = ReadBytes(shipped);
+  std::smatch source;
+  ASSERT_TRUE(std::regex_search(text, source, std::regex("\nsource: \"cogrec (calibrate [^\"]*)\"")))
+      << shipped;
+  std::string args = source[1].str();
+  const std::string models_flag = "--models build/models/object_models.json";
+  const std::size_t at = args.find(models_flag);
+  ASSERT_NE(at, std::string::npos) << args;
+  args.replace(at, models_flag.size(), "--models " + errand::DefaultObjectModelsPath());
+  const fs::path again = TempPath("shipped_again.yaml");
+  const RunResult run = RunCogrec(args + " --out " + again.string());
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  const search::DetectionModel a = search::LoadDetectionModel(shipped.string());
+  const search::DetectionModel b = search::LoadDetectionModel(again.string());
+  fs::remove(again);
+  EXPECT_TRUE(a.calibrated());
+  ASSERT_EQ(a.distance_bins_m(), b.distance_bins_m());
+  ASSERT_EQ(a.angle_bins_rad(), b.angle_bins_rad());
+  ASSERT_EQ(a.light_bins(), b.light_bins());
+  const int sift = a.AlgorithmIndex("sift");
+  for (double d : a.distance_bins_m()) {
+    for (double angle : a.angle_bins_rad()) {
+      for (double l : a.light_bins()) {
+        EXPECT_EQ(a.Rate(sift, d, angle, l), b.Rate(sift, d, angle, l))
+            << d << " m, " << angle << " rad, light " << l
+            << ": run scripts/regenerate-detection-table";
+      }
+    }
+  }
 }
 
 }  // namespace
