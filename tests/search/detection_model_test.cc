@@ -76,7 +76,7 @@ TEST(SearchDetectionModelTest, ShippedProvisionalTableLoadsAndSaysItIsNotCalibra
   std::ifstream file("search/detection_model_provisional.yaml");
   std::string header;
   std::getline(file, header);
-  EXPECT_NE(header.find("NOT yet calibrated"), std::string::npos);
+  EXPECT_NE(header.find("NOT calibrated"), std::string::npos);
 }
 
 struct BadTable {
