@@ -133,12 +133,14 @@ ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recog
                 &action.tilt_rad);
   std::string motion = "start";
   double travel_m = 0.0, planning_ms = 0.0;
+  std::vector<Eigen::Vector2d> path_xy_W;
   int motion_failures = 0;
   for (;;) {
     ErrandStep step;
     step.pose = static_cast<int>(result.steps.size()) + 1;
     step.motion = motion;
     step.travel_m = travel_m;
+    step.path_xy_W = path_xy_W;
     step.planning_ms = planning_ms;
     robot.SetPanTilt(action.pan_rad, action.tilt_rad);
     step.base = robot.base_pose();
@@ -182,6 +184,7 @@ ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recog
     // Drive the planned path's waypoints, then turn to the pose; a blocked way is reported and
     // the search plans again from where the base stopped.
     travel_m = 0.0;
+    path_xy_W.clear();
     motion.clear();
     while (plan.status == search::PlanStatus::kPoseFound && motion.empty()) {
       const std::vector<Eigen::Vector2d> waypoints = Corners(search.grid(), plan);
@@ -198,6 +201,7 @@ ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recog
         }
         move = robot.MoveBase(goal);
         travel_m += std::hypot(move.final_pose.x_m - from.x_m, move.final_pose.y_m - from.y_m);
+        path_xy_W.emplace_back(move.final_pose.x_m, move.final_pose.y_m);
       }
       search.SetRobotPose(robot.base_pose());
       if (move.status == MoveResult::Status::kReached) {

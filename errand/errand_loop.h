@@ -61,6 +61,8 @@ struct ErrandStep {
   int boundary_cells = 0;  // recognition's occlusion boundary cells
   double remaining_mass = 1.0;  // after this look
   double travel_m = 0.0;        // base path driven to reach this pose
+  // Where the base stopped after each straight motion on the way here (x, y in W [m]).
+  std::vector<Eigen::Vector2d> path_xy_W;
   std::string motion;           // "start", "reached" or why the base stopped short
   double capture_ms = 0.0, recognition_ms = 0.0, planning_ms = 0.0;
 };

@@ -189,10 +189,14 @@ cv::Mat DrawTrajectory(const search::SearchWorld& world, const search::CameraMod
                        const std::optional<Eigen::Vector3d>& truth_W) {
   TopDownView view(world, 250.0);
   Eigen::Vector2d previous(start.x_m, start.y_m);
+  // The path driven: the base's stops between straight motions, then the pose.
   for (const ErrandStep& step : result.steps) {
-    const Eigen::Vector2d here(step.base.x_m, step.base.y_m);
-    cv::line(view.image(), view.ToPixel(previous), view.ToPixel(here), kGrey, 2, cv::LINE_AA);
-    previous = here;
+    std::vector<Eigen::Vector2d> stops = step.path_xy_W;
+    stops.emplace_back(step.base.x_m, step.base.y_m);
+    for (const Eigen::Vector2d& here : stops) {
+      cv::line(view.image(), view.ToPixel(previous), view.ToPixel(here), kGrey, 2, cv::LINE_AA);
+      previous = here;
+    }
   }
   for (const ErrandStep& step : result.steps) {
     const bool last = &step == &result.steps.back();

@@ -52,7 +52,7 @@ class TopDownView {
 cv::Mat DrawBeliefMap(const LookRecord& look, const search::SearchWorld& world,
                       const search::CameraModel& camera);
 
-// The whole run: every pose with its field of view and number, the path between them, the
+// The whole run: every pose with its field of view and number, the path driven between them, the
 // estimate and (when known) the true position of the target.
 cv::Mat DrawTrajectory(const search::SearchWorld& world, const search::CameraModel& camera,
                        const ErrandResult& result, const BasePose2d& start,

@@ -53,6 +53,8 @@ std::string PoseName(int pose) {
 }
 
 nlohmann::json StepJson(const ErrandStep& step) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const Eigen::Vector2d& p : step.path_xy_W) path.push_back({p.x(), p.y()});
   return {{"pose", step.pose},
           {"robot", {{"x_m", step.base.x_m}, {"y_m", step.base.y_m},
                      {"yaw_deg", step.base.yaw_rad * kDeg}}},
@@ -61,6 +63,7 @@ nlohmann::json StepJson(const ErrandStep& step) {
           {"camera_W", Vec(step.X_WC.translation())},
           {"motion", step.motion},
           {"travel_m", step.travel_m},
+          {"path_m", path},
           {"utility", step.utility},
           {"target_posterior", step.target_posterior},
           {"target_object", step.target_object},
