@@ -1,6 +1,7 @@
 #include "recognition/segmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -67,6 +68,31 @@ bool GapIsOccluded(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float ste
   return hidden > 0;
 }
 
+// Mean sine of the angles at which the cells two apart (about 1 cm) rise off cell c's tangent
+// plane toward the camera: clearly positive only in a concave crease. Kinect depth rounds a
+// crease over more than a cell, so that no single neighbour pair folds sharply there.
+float MeanRise(const Octree& octree, int c) {
+  const Cell& cell = octree.cell(c);
+  if (cell.normal_C.isZero()) return 0.0f;
+  const std::array<int, 3>& k = cell.key;
+  float sum = 0.0f;
+  int count = 0;
+  for (int dz = -2; dz <= 2; dz += 2) {
+    for (int dy = -2; dy <= 2; dy += 2) {
+      for (int dx = -2; dx <= 2; dx += 2) {
+        const int m = octree.CellAt(k[0] + dx, k[1] + dy, k[2] + dz);
+        if (m < 0 || m == c) continue;
+        const Eigen::Vector3f d = octree.cell(m).mean_C - cell.mean_C;
+        const float length = d.norm();
+        if (length <= 0.0f) continue;
+        sum += d.dot(cell.normal_C) / length;
+        ++count;
+      }
+    }
+  }
+  return count > 0 ? sum / count : 0.0f;
+}
+
 }  // namespace
 
 bool SegmentationParams::IsValid(std::string* error) const {
@@ -82,6 +108,9 @@ bool SegmentationParams::IsValid(std::string* error) const {
   }
   if (!(min_step_to_ray_angle_rad >= 0.0 && min_step_to_ray_angle_rad < 1.5)) {
     return fail("min_step_to_ray_angle_rad: must be in [0, 1.5)");
+  }
+  if (!(min_crease_rise_rad >= 0.0 && min_crease_rise_rad < 1.5)) {
+    return fail("min_crease_rise_rad: must be 0 (off) or in (0, 1.5)");
   }
   if (!(max_colour_distance >= 0.0)) return fail("max_colour_distance: must be 0 (off) or more");
   if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
@@ -101,13 +130,26 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   const double cos_convex = std::cos(params.max_convex_angle_rad);
   const double sin_step = std::sin(params.min_step_to_ray_angle_rad);
 
+  // Crease cells grown by their neighbours: a band at least three cells wide, which a region
+  // growing over 26 neighbours cannot cross diagonally.
+  std::vector<char> in_crease(n, 0);
+  if (params.min_crease_rise_rad > 0.0) {
+    const float sin_rise = static_cast<float>(std::sin(params.min_crease_rise_rad));
+    for (int c = 0; c < n; ++c) {
+      if (MeanRise(octree, c) <= sin_rise) continue;
+      in_crease[c] = 1;
+      octree.ForEachNeighbour(c, [&](int m) { in_crease[m] = 1; });
+    }
+  }
+
   // Region growing as union-find over the neighbour pairs; boundary pairs are kept for merging.
   DisjointSets sets(n);
   std::vector<std::pair<int, int>> boundaries;
   for (int c = 0; c < n; ++c) {
     octree.ForEachNeighbour(c, [&](int m) {
       if (m <= c) return;
-      if (Joinable(octree.cell(c), octree.cell(m), params, cos_concave, cos_convex, sin_step)) {
+      if (!in_crease[c] && !in_crease[m] &&
+          Joinable(octree.cell(c), octree.cell(m), params, cos_concave, cos_convex, sin_step)) {
         sets.Join(c, m);
       } else {
         boundaries.emplace_back(c, m);
@@ -126,12 +168,20 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   if (params.merge_below_points > 0) {
     for (bool merged = true; merged;) {
       merged = false;
-      std::map<std::pair<int, int>, int> contact;
+      // Contacts (root, other root, count), sorted: a sort is much cheaper than a map when crease
+      // bands leave many single cells.
+      std::vector<std::pair<int, int>> touching;
       for (const auto& [a, b] : boundaries) {
         const int ra = sets.Find(a), rb = sets.Find(b);
         if (ra == rb) continue;
-        ++contact[{ra, rb}];
-        ++contact[{rb, ra}];
+        touching.emplace_back(ra, rb);
+        touching.emplace_back(rb, ra);
+      }
+      std::sort(touching.begin(), touching.end());
+      std::vector<std::pair<std::pair<int, int>, int>> contact;
+      for (const auto& pair : touching) {
+        if (contact.empty() || contact.back().first != pair) contact.push_back({pair, 0});
+        ++contact.back().second;
       }
       std::vector<int> small;
       for (int c = 0; c < n; ++c) {
@@ -141,8 +191,11 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
       for (int s : small) {
         if (sets.Find(s) != s) continue;
         int best = -1, best_contact = 0;
-        for (auto it = contact.lower_bound({s, -1}); it != contact.end() && it->first.first == s;
-             ++it) {
+        auto it = std::lower_bound(contact.begin(), contact.end(), std::pair(s, -1),
+                                   [](const auto& entry, const std::pair<int, int>& key) {
+                                     return entry.first < key;
+                                   });
+        for (; it != contact.end() && it->first.first == s; ++it) {
           const int other = sets.Find(it->first.second);
           if (other != s && it->second > best_contact) best = other, best_contact = it->second;
         }

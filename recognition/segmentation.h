@@ -11,11 +11,19 @@ namespace cogrec::recognition {
 
 // Displacement-based segmentation of an octree into candidate objects (paper section 2.1).
 // Neighbouring cells join unless the displacement between them marks a boundary: a step along
-// the line of sight, a concave fold (where one object stands on or against another), or a sharp
-// change of colour.
+// the line of sight, a concave fold or crease (where one object stands on or against another), or
+// a sharp change of colour.
 struct SegmentationParams {
   // Neighbouring cells whose normals fold concavely by more than this are a boundary [rad].
   double max_concave_angle_rad = 25.0 * 3.14159265358979 / 180.0;
+  // A cell whose cells two apart (about 1 cm) rise off its tangent plane toward the camera by
+  // more than this on average lies in a concave crease, where one object stands on or against
+  // another; it and its neighbours join no segment directly but by the small-piece merge below.
+  // Catches creases that depth smoothing has rounded below max_concave_angle_rad per cell pair
+  // [rad]; 0 = off. Off by default: at 15 deg it finds 33 of the 35 mOSD objects (29 without),
+  // but it also changes the rendered case study's first look so that the search needs 4 poses
+  // instead of 2 (docs/recognition.md).
+  double min_crease_rise_rad = 0.0;
   // Convex folds sharper than this are a boundary too; a box's own edges fold by 90 degrees [rad].
   double max_convex_angle_rad = 150.0 * 3.14159265358979 / 180.0;
   // A step between neighbouring cells that runs closer to the line of sight than this angle is a

@@ -105,8 +105,15 @@ TEST(Mosd, TablePlaneIsFoundInEveryScene) {
   }
 }
 
-TEST(Mosd, SegmentationRecallBeatsTheClassicPipeline) {
+// Segmentation as shipped (the crease test off), and with the concave-crease test at 15 degrees,
+// which separates stacked flush boxes here but is off by default because it changes the rendered
+// case study's first look (docs/recognition.md).
+class MosdSegmentation : public ::testing::TestWithParam<double> {};
+
+TEST_P(MosdSegmentation, RecallBeatsTheClassicPipeline) {
   SKIP_WITHOUT_MOSD();
+  FrontEndParams params;
+  params.segmentation.min_crease_rise_rad = GetParam();
   using Clock = std::chrono::steady_clock;
   Score ours_total, baseline_total;
   double ours_s = 0.0, baseline_s = 0.0;
@@ -114,7 +121,8 @@ TEST(Mosd, SegmentationRecallBeatsTheClassicPipeline) {
   for (const char* name : kScenes) {
     const Scene scene = LoadScene(name);
     const auto t0 = Clock::now();
-    const std::vector<ContextSegments> result = RunFrontEnd(scene.cloud, std::nullopt, std::nullopt);
+    const std::vector<ContextSegments> result =
+        RunFrontEnd(scene.cloud, std::nullopt, std::nullopt, params);
     const auto t1 = Clock::now();
     const BaselineResult baseline = RunClassicPclPipeline(scene.cloud);
     const auto t2 = Clock::now();
@@ -148,11 +156,23 @@ TEST(Mosd, SegmentationRecallBeatsTheClassicPipeline) {
   ::testing::Test::RecordProperty("extra_segments", ours_total.extra);
   ::testing::Test::RecordProperty("classic_found", baseline_total.found);
   EXPECT_EQ(ours_total.objects, 35);
-  // The goal is 0.9; this is the floor reached (29 of 35), kept so that it cannot slip back.
-  EXPECT_GE(ours_total.found, 29);
+  if (GetParam() == 0.0) {
+    // The floor reached as shipped (29 of 35), kept so that it cannot slip back.
+    EXPECT_GE(ours_total.found, 29);
+  } else {
+    // The goal: recall >= 0.9 (32 of 35; 33 are found).
+    EXPECT_GE(recall, 0.9);
+  }
   EXPECT_GE(ours_total.found, baseline_total.found + 3);
   EXPECT_LE(extra_per_scene, 1.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(CreaseOffAndOn, MosdSegmentation,
+                         ::testing::Values(0.0, 15.0 * M_PI / 180.0),
+                         [](const ::testing::TestParamInfo<double>& info) {
+                           return info.param == 0.0 ? std::string("crease_off")
+                                                    : std::string("crease_15deg");
+                         });
 
 }  // namespace
 }  // namespace cogrec::recognition

@@ -33,22 +33,20 @@ double BestIou(const std::vector<ContextSegments>& result, const std::vector<int
   return best;
 }
 
-class TwoTouchingBoxes : public ::testing::TestWithParam<bool> {};
-
-// Known shortfall: the two boxes still come out as one segment (the concave seam does not stop
-// the region growing at this resolution); enable once the fold test separates them.
-TEST_P(TwoTouchingBoxes, DISABLED_GiveTwoSegments) {
-  // A tall box and a lower box, standing out in front of it, touching along x = 0.
+// A tall box and a lower box, standing out in front of it, touching along x = 0: two segments.
+void ExpectTwoTouchingBoxes(bool with_pose) {
   const std::vector<testing::RayCastBox> boxes = {
       testing::AxisBox({-0.12, -0.05, 0.0}, {0.0, 0.05, 0.15}, {200, 40, 40}),
       testing::AxisBox({0.0, -0.07, 0.0}, {0.10, 0.03, 0.08}, {40, 40, 200}),
   };
   const testing::SyntheticScene scene = testing::RayCast(
       boxes, Eigen::Vector3d(0.3, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05), 0.5, 0);
-  const bool with_pose = GetParam();
+  // With the concave-crease test on (it is off by default).
+  FrontEndParams params = testing::TableAtZeroFrontEnd();
+  params.segmentation.min_crease_rise_rad = 15.0 * M_PI / 180.0;
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, with_pose ? std::optional(scene.X_WC) : std::nullopt,
-                  CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
+                  CameraIntrinsics{}, params);
   ASSERT_EQ(result.size(), 1u);
   EXPECT_EQ(result[0].segments.size(), 2u);
   EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
@@ -59,7 +57,11 @@ TEST_P(TwoTouchingBoxes, DISABLED_GiveTwoSegments) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(WithAndWithoutPose, TwoTouchingBoxes, ::testing::Bool());
+TEST(TwoTouchingBoxes, GiveTwoSegmentsWithPose) { ExpectTwoTouchingBoxes(true); }
+
+// Known shortfall: without the pose the two boxes still come out as one segment (IoU 0.60 and
+// 0.37 with min_crease_rise_rad at 8 to 25 degrees); enable once the crease test separates them.
+TEST(TwoTouchingBoxes, DISABLED_GiveTwoSegmentsWithoutPose) { ExpectTwoTouchingBoxes(false); }
 
 TEST(SegmentOctree, RejectsInvalidParams) {
   SegmentationParams params;
