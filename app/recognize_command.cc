@@ -18,6 +18,7 @@
 #include "core/input_error.h"
 #include "errand/pictures.h"
 #include "frame_io/frame_dir.h"
+#include "frame_io/preview.h"
 #include "recognition/cloud_io.h"
 #include "recognition/feature_models.h"
 #include "recognition/recognizer.h"
@@ -247,10 +248,6 @@ nlohmann::json RecognitionJson(const RecognizeFlags& flags, const Input& input,
   for (const Eigen::Vector3d& p : observation.occlusion_boundary_cells_W) boundary.push_back(Vec(p));
   j["occlusion_boundary_cells_W"] = boundary;
   return j;
-}
-
-void WriteImage(const fs::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw InputError(path.string() + ": cannot write");
 }
 
 int RunRecognize(const RecognizeFlags& flags) {

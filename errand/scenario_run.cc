@@ -29,10 +29,6 @@ constexpr double kDeg = 180.0 / M_PI;
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-void WriteImage(const fs::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw InputError(path.string() + ": cannot write");
-}
-
 // One column of summary.png: the RGB picture over the map, each 320 px wide (an empty `rgb`
 // leaves its place blank).
 cv::Mat SummaryColumn(const cv::Mat& rgb, const cv::Mat& map) {

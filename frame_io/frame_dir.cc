@@ -42,12 +42,6 @@ CameraIntrinsics IntrinsicsFromJson(const nlohmann::json& j, const std::string& 
   return K;
 }
 
-void WriteImage(const fs::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) {
-    throw InputError(path.string() + ": cannot write image");
-  }
-}
-
 cv::Mat ReadImage(const fs::path& path, int expected_type, const CameraIntrinsics& K) {
   if (!fs::is_regular_file(path)) throw InputError(path.string() + ": missing");
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);

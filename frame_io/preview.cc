@@ -9,6 +9,10 @@
 #include "core/input_error.h"
 
 namespace cogrec {
+void WriteImage(const std::string& path, const cv::Mat& image) {
+  if (!cv::imwrite(path, image)) throw InputError(path + ": cannot write image");
+}
+
 void CaptionImage(cv::Mat* image, const std::string& text) {
   cv::putText(*image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 3, cv::LINE_AA);
   cv::putText(*image, text, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {255, 255, 255}, 1,
@@ -61,7 +65,7 @@ void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
   }
   cv::Mat preview;
   cv::hconcat(panels, preview);
-  if (!cv::imwrite(png_path, preview)) throw InputError(png_path + ": cannot write image");
+  WriteImage(png_path, preview);
 }
 
 }  // namespace cogrec

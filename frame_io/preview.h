@@ -16,6 +16,9 @@ namespace cogrec {
 // there is no reading; BGR, on the RGB grid.
 cv::Mat DepthFalseColour(const RgbdFrame& frame);
 
+// Writes an image file (format from the extension). Throws InputError "path: cannot write image".
+void WriteImage(const std::string& path, const cv::Mat& image);
+
 // Writes `text` at the top left of an image, white on a black outline.
 void CaptionImage(cv::Mat* image, const std::string& text);
 
