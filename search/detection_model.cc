@@ -126,7 +126,8 @@ double DetectionModel::Rate(int algorithm, double distance_m, double viewing_ang
     }
     if (weight > 0.0) value += weight * rate[(index[0] * na + index[1]) * nl + index[2]];
   }
-  return value;
+  // A probability: the weights' rounding may take corners of rate 1 to 1 + 2e-16.
+  return std::clamp(value, 0.0, 1.0);
 }
 
 DetectionModel LoadDetectionModel(const std::string& path) {

@@ -49,6 +49,23 @@ TEST(SearchDetectionModelTest, TrilinearLookupAndClamping) {
   EXPECT_FALSE(model.calibrated());
 }
 
+// Rates are probabilities: between bins of rate 1 the interpolation's rounding must not give
+// 1 + 2e-16, which would make the belief update's 1 - d negative.
+TEST(SearchDetectionModelTest, TrilinearRateNeverLeavesZeroToOne) {
+  const DetectionModel model = LoadDetectionModel(Write(
+      "cogrec_det_ones.yaml",
+      Replace(kValid, "      - [[0.0, 1.0], [0.0, 0.5]]\n      - [[0.0, 0.5], [0.0, 0.25]]",
+              "      - [[1.0, 1.0], [1.0, 1.0]]\n      - [[1.0, 1.0], [1.0, 1.0]]")));
+  for (int k = 0; k < 2000; ++k) {
+    const double distance = 1.0 + 2.0 * ((k * 37) % 1000) / 1000.0;
+    const double angle = M_PI / 2 * ((k * 53) % 997) / 997.0;
+    const double light = ((k * 71) % 991) / 991.0;
+    const double rate = model.Rate(0, distance, angle, light);
+    ASSERT_LE(rate, 1.0) << distance << " m, " << angle << " rad, light " << light;
+    ASSERT_GE(rate, 0.0);
+  }
+}
+
 TEST(SearchDetectionModelTest, NearestLookup) {
   const DetectionModel model = LoadDetectionModel(Write(
       "cogrec_det_nearest.yaml", Replace(kValid, "interpolation: trilinear", "interpolation: nearest")));
