@@ -1,8 +1,9 @@
 // BM_RenderKinectFrame/<context>: one full Kinect frame of the HomeMate room (RGB, depth with
-// every effect, labels, read back to host memory), frames per second as items per second, with
-// the time per stage as counters: gl_ms (three views drawn and read back; rgb_view_ms,
-// depth_view_ms and projector_view_ms each), sensor_ms (the Kinect model on the CPU).
-#include <chrono>
+// every effect, labels, read back to host memory) as TestBench::Capture makes it, frames per
+// second as items per second, with the time per stage as counters: each view drawn and read back
+// (rgb_view_ms, depth_view_ms, projector_view_ms; gl_ms their sum), the depth stages of the Kinect
+// model (depth_sensor_ms, on a worker while the RGB view is drawn) and its RGB stage
+// (rgb_sensor_ms).
 #include <memory>
 
 #include <benchmark/benchmark.h>
@@ -27,30 +28,27 @@ void BM_RenderKinectFrame(benchmark::State& state, GlContextKind context) {
   const RobotConfig& start = bench->world().robot;
   const BasePose2d base{start.start_x_m, start.start_y_m, start.start_yaw_rad};
   TestBench::Views views;
-  RigidTransform X_WC, X_WD;
-  double gl_s = 0.0, sensor_s = 0.0, rgb_ms = 0.0, depth_ms = 0.0, projector_ms = 0.0;
+  TestBench::CaptureTimings timings, sum;
   std::uint64_t frame = 0;
   SimFrame out;
-  using Clock = std::chrono::steady_clock;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
-    bench->RenderViews(base, start.start_pan_rad, start.start_tilt_rad, &views, &X_WC, &X_WD);
-    const auto t1 = Clock::now();
-    bench->ApplySensor(views, X_WC, X_WD, ++frame, &out);
-    const auto t2 = Clock::now();
+    bench->CaptureInto(base, start.start_pan_rad, start.start_tilt_rad, ++frame, &views, &out,
+                       &timings);
     benchmark::DoNotOptimize(out.frame.depth_registered_m.data());
-    gl_s += std::chrono::duration<double>(t1 - t0).count();
-    rgb_ms += views.rgb_ms;
-    depth_ms += views.depth_ms;
-    projector_ms += views.projector_ms;
-    sensor_s += std::chrono::duration<double>(t2 - t1).count();
+    sum.rgb_view_ms += timings.rgb_view_ms;
+    sum.depth_view_ms += timings.depth_view_ms;
+    sum.projector_view_ms += timings.projector_view_ms;
+    sum.depth_sensor_ms += timings.depth_sensor_ms;
+    sum.rgb_sensor_ms += timings.rgb_sensor_ms;
   }
+  const double n = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations());
-  state.counters["gl_ms"] = 1e3 * gl_s / state.iterations();
-  state.counters["sensor_ms"] = 1e3 * sensor_s / state.iterations();
-  state.counters["rgb_view_ms"] = rgb_ms / state.iterations();
-  state.counters["depth_view_ms"] = depth_ms / state.iterations();
-  state.counters["projector_view_ms"] = projector_ms / state.iterations();
+  state.counters["rgb_view_ms"] = sum.rgb_view_ms / n;
+  state.counters["depth_view_ms"] = sum.depth_view_ms / n;
+  state.counters["projector_view_ms"] = sum.projector_view_ms / n;
+  state.counters["gl_ms"] = (sum.rgb_view_ms + sum.depth_view_ms + sum.projector_view_ms) / n;
+  state.counters["depth_sensor_ms"] = sum.depth_sensor_ms / n;
+  state.counters["rgb_sensor_ms"] = sum.rgb_sensor_ms / n;
   state.SetLabel(bench->renderer().context_description());
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -17,10 +16,18 @@ namespace {
 // 4096 normal samples: the table stays in L1 cache, and one 64-bit hash gives five draws.
 constexpr int kGaussianTableBits = 12;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// Levels of linear exposed signal in the RGB stage's tables.
+constexpr int kRgbLevels = 4096;
 constexpr double kHalfPi = 1.5707963267948966;
 
 // Rounding and flooring without libm calls (x86-64 without SSE4.1 has no inline round/floor).
-inline int RoundToInt(float x) { return static_cast<int>(x < 0.0f ? x - 0.5f : x + 0.5f); }
+// The half is added with the sign of x by a bit operation, not a branch: noise draws change sign
+// at random, and a mispredicted branch per draw cost more than the rest of the pixel.
+inline int RoundToInt(float x) {
+  const float half = std::bit_cast<float>((std::bit_cast<std::uint32_t>(x) & 0x80000000u) |
+                                          std::bit_cast<std::uint32_t>(0.5f));
+  return static_cast<int>(x + half);
+}
 inline int FloorToInt(float x) {
   const int i = static_cast<int>(x);
   return x < i ? i - 1 : i;
@@ -47,6 +54,12 @@ KinectModel::KinectModel(const KinectParams& params) : params_(params) {
     const double radius = std::sqrt(-2.0 * std::log(u1));
     gaussian_table_[i] = static_cast<float>(radius * std::cos(2.0 * M_PI * u2));
     gaussian_table_[i + 1] = static_cast<float>(radius * std::sin(2.0 * M_PI * u2));
+  }
+  gamma_encode_.resize(kRgbLevels);
+  for (int k = 0; k < kRgbLevels; ++k) {
+    const double signal = k / double(kRgbLevels - 1);
+    gamma_encode_[k] =
+        static_cast<std::uint8_t>(std::lround(255.0 * std::pow(signal, 1.0 / params_.rgb_gamma)));
   }
 }
 
@@ -107,15 +120,23 @@ double KinectModel::DepthFromRawDisparity(std::uint16_t raw) const {
 
 void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& projector_view,
                             std::uint64_t seed, std::vector<std::uint16_t>* raw_disparity,
-                            std::vector<float>* depth_m) const {
+                            std::vector<float>* depth_m, int max_threads) const {
+  std::vector<std::uint32_t> source;
+  MakeUnshadowedDepth(depth_view, seed, raw_disparity, depth_m, &source, max_threads);
+  ApplyProjectorShadow(depth_view, projector_view, source, raw_disparity, depth_m, max_threads);
+}
+
+void KinectModel::MakeUnshadowedDepth(const RenderImages& depth_view, std::uint64_t seed,
+                                      std::vector<std::uint16_t>* raw_disparity,
+                                      std::vector<float>* depth_m,
+                                      std::vector<std::uint32_t>* source, int max_threads) const {
   const int W = params_.width;
   const int H = params_.height;
   COGREC_CHECK(depth_view.width == W && depth_view.height == H, "depth view size mismatch");
-  COGREC_CHECK(projector_view.width == W && projector_view.height == H,
-               "projector view size mismatch");
   const std::size_t pixels = static_cast<std::size_t>(W) * H;
   raw_disparity->assign(pixels, RgbdFrame::kNoDisparity);
   depth_m->assign(pixels, kNaN);
+  source->resize(pixels);
   if (params_.ideal) {
     for (std::size_t i = 0; i < pixels; ++i) {
       const float z = depth_view.depth_m[i];
@@ -157,7 +178,6 @@ void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& 
                            ? static_cast<float>(z) : kNaN;
   }
 
-  const float fb_f = static_cast<float>(fb);
   const float sfb_f = static_cast<float>(sfb);
   const float inv_sfb = static_cast<float>(1.0 / sfb);
   const float disparity_offset = static_cast<float>(params_.disparity_offset);
@@ -169,17 +189,20 @@ void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& 
   const std::uint64_t frame_key = SplitMix64(seed);
   const float* ideal_z = depth_view.depth_m.data();
   const float* ideal_cos = depth_view.cos_incidence.data();
-  const float* lit_z = projector_view.depth_m.data();
+  const float* gaussian = gaussian_table_.data();
+  std::uint16_t* raw_out = raw_disparity->data();
+  float* depth_out = depth_m->data();
+  std::uint32_t* source_out = source->data();
 
-  ParallelRows(H, [&](int row_begin, int row_end) {
+  ParallelRows(H, max_threads, [&](int, int row_begin, int row_end) {
   for (int v = row_begin; v < row_end; ++v) {
     for (int u = 0; u < W; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
       // One hash gives the pixel's three normal draws: lateral u, lateral v, axial.
       const std::uint64_t hash = SplitMix64(frame_key ^ i);
-      const float g_u = gaussian_table_[hash & table_mask];
-      const float g_v = gaussian_table_[(hash >> kGaussianTableBits) & table_mask];
-      const float g_z = gaussian_table_[(hash >> (2 * kGaussianTableBits)) & table_mask];
+      const float g_u = gaussian[hash & table_mask];
+      const float g_v = gaussian[(hash >> kGaussianTableBits) & table_mask];
+      const float g_z = gaussian[(hash >> (2 * kGaussianTableBits)) & table_mask];
 
       // Lateral noise: the reading comes from a jittered neighbour, which frays depth edges.
       const float sigma_px = ideal_z[i] > 0.0f ? lateral_sigma_px[cos_level(ideal_cos[i])]
@@ -192,16 +215,6 @@ void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& 
       const int level = cos_level(ideal_cos[j]);
       if (too_oblique[level]) continue;
       const float inv_z = 1.0f / z;
-
-      // Projector shadow: the surface point must be the nearest surface along the projector's
-      // ray. The projector is displaced along x only, so the point lands on the same row,
-      // f b / z px to the left; test the two pixels around it.
-      const float up = su - fb_f * inv_z;
-      const int iu = FloorToInt(up);
-      if (iu < 0 || iu + 1 >= W) continue;
-      const float* lit = lit_z + static_cast<std::size_t>(sv) * W + iu;
-      const bool open_sky = lit[0] <= 0.0f || lit[1] <= 0.0f;
-      if (!open_sky && z > std::max(lit[0], lit[1]) + 0.005f + 0.01f * z) continue;
 
       // Axial noise, then disparity quantisation; the Nguyen sigma already includes the
       // quantisation's share, so only the rest is added before quantising.
@@ -217,20 +230,66 @@ void KinectModel::MakeDepth(const RenderImages& depth_view, const RenderImages& 
       const int raw = RoundToInt(raw_exact);
       const float z_quantised = level_depth[raw];
       if (std::isnan(z_quantised)) continue;
-      (*raw_disparity)[i] = static_cast<std::uint16_t>(raw);
-      (*depth_m)[i] = z_quantised;
+      raw_out[i] = static_cast<std::uint16_t>(raw);
+      depth_out[i] = z_quantised;
+      source_out[i] = static_cast<std::uint32_t>(j);
     }
   }
   });
 }
 
-void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTransform& X_CD,
-                                std::vector<float>* registered_m) const {
+void KinectModel::ApplyProjectorShadow(const RenderImages& depth_view,
+                                       const RenderImages& projector_view,
+                                       const std::vector<std::uint32_t>& source,
+                                       std::vector<std::uint16_t>* raw_disparity,
+                                       std::vector<float>* depth_m, int max_threads) const {
+  if (params_.ideal) return;
   const int W = params_.width;
   const int H = params_.height;
+  COGREC_CHECK(projector_view.width == W && projector_view.height == H,
+               "projector view size mismatch");
+  const std::size_t pixels = static_cast<std::size_t>(W) * H;
+  COGREC_CHECK(source.size() == pixels && raw_disparity->size() == pixels &&
+                   depth_m->size() == pixels,
+               "projector shadow needs the unshadowed depth of the same frame");
+  const float fb_f = static_cast<float>(params_.depth_focal_px * params_.baseline_m);
+  const float* ideal_z = depth_view.depth_m.data();
+  const float* lit_z = projector_view.depth_m.data();
+  std::uint16_t* raw_out = raw_disparity->data();
+  float* depth_out = depth_m->data();
+  ParallelRows(H, max_threads, [&](int, int row_begin, int row_end) {
+    for (std::size_t i = static_cast<std::size_t>(row_begin) * W;
+         i < static_cast<std::size_t>(row_end) * W; ++i) {
+      if (raw_out[i] == RgbdFrame::kNoDisparity) continue;
+      // The surface point the pixel reads (its lateral jitter applied) must be the nearest
+      // surface along the projector's ray. The projector is displaced along x only, so the
+      // point lands on the same row, f b / z px to the left; test the two pixels around it.
+      const std::uint32_t j = source[i];
+      const int su = static_cast<int>(j % W), sv = static_cast<int>(j / W);
+      const float z = ideal_z[j];
+      const float up = su - fb_f * (1.0f / z);
+      const int iu = FloorToInt(up);
+      bool shadowed = iu < 0 || iu + 1 >= W;
+      if (!shadowed) {
+        const float* lit = lit_z + static_cast<std::size_t>(sv) * W + iu;
+        const bool open_sky = lit[0] <= 0.0f || lit[1] <= 0.0f;
+        shadowed = !open_sky && z > std::max(lit[0], lit[1]) + 0.005f + 0.01f * z;
+      }
+      if (shadowed) {
+        raw_out[i] = RgbdFrame::kNoDisparity;
+        depth_out[i] = kNaN;
+      }
+    }
+  });
+}
+
+void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTransform& X_CD,
+                                std::vector<float>* registered_m, int max_threads) const {
+  const int W = params_.width;
+  const int H = params_.height;
+  const std::size_t pixels = static_cast<std::size_t>(W) * H;
   const CameraIntrinsics K_depth = depth_intrinsics();
   const CameraIntrinsics K_rgb = rgb_intrinsics();
-  registered_m->assign(static_cast<std::size_t>(W) * H, kNaN);
   // Rays of the depth camera's columns and rows, and the transform, in float.
   std::vector<float> ray_x(W), ray_y(H);
   for (int u = 0; u < W; ++u) ray_x[u] = static_cast<float>((u - K_depth.cx) / K_depth.fx);
@@ -239,11 +298,15 @@ void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTr
   const Eigen::Vector3f t = X_CD.translation().cast<float>();
   const float fx = static_cast<float>(K_rgb.fx), fy = static_cast<float>(K_rgb.fy);
   const float cx = static_cast<float>(K_rgb.cx), cy = static_cast<float>(K_rgb.cy);
-  // Z-buffer as the bit patterns of positive floats, which order like the floats themselves: an
-  // atomic minimum per pixel makes the result independent of how the rows are split.
-  constexpr std::uint32_t kFar = 0x7F800000u;  // +infinity
-  std::vector<std::uint32_t> zbuffer(static_cast<std::size_t>(W) * H, kFar);
-  ParallelRows(H, [&](int row_begin, int row_end) {
+  // The nearest depth per RGB pixel, +infinity where none lands. Bands of source rows can land
+  // on the same RGB pixel, so each band keeps its own z-buffer (no atomics) and the first is
+  // then the minimum of all: the result is the same however the rows are split.
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  const int bands = RowBandCount(H, max_threads);
+  registered_m->assign(pixels, kFar);
+  std::vector<std::vector<float>> band_zbuffers(bands - 1, std::vector<float>(pixels, kFar));
+  ParallelRows(H, max_threads, [&](int band, int row_begin, int row_end) {
+    float* zbuffer = band == 0 ? registered_m->data() : band_zbuffers[band - 1].data();
     for (int v = row_begin; v < row_end; ++v) {
       for (int u = 0; u < W; ++u) {
         const float z = depth_m[static_cast<std::size_t>(v) * W + u];
@@ -256,23 +319,22 @@ void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTr
         const int ur = RoundToInt(fx * xc / zc + cx);
         const int vr = RoundToInt(fy * yc / zc + cy);
         if (ur < 0 || vr < 0 || ur >= W || vr >= H) continue;
-        const std::uint32_t bits = std::bit_cast<std::uint32_t>(zc);
-        std::atomic_ref<std::uint32_t> target(zbuffer[static_cast<std::size_t>(vr) * W + ur]);
-        std::uint32_t current = target.load(std::memory_order_relaxed);
-        while (bits < current &&
-               !target.compare_exchange_weak(current, bits, std::memory_order_relaxed)) {
-        }
+        float& nearest = zbuffer[static_cast<std::size_t>(vr) * W + ur];
+        nearest = std::min(nearest, zc);
       }
     }
   });
   float* out = registered_m->data();
-  for (std::size_t i = 0; i < zbuffer.size(); ++i) {
-    if (zbuffer[i] != kFar) out[i] = std::bit_cast<float>(zbuffer[i]);
+  for (const std::vector<float>& zbuffer : band_zbuffers) {
+    for (std::size_t i = 0; i < pixels; ++i) out[i] = std::min(out[i], zbuffer[i]);
+  }
+  for (std::size_t i = 0; i < pixels; ++i) {
+    if (out[i] == kFar) out[i] = kNaN;
   }
 }
 
 void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,
-                          std::vector<std::uint8_t>* rgb) const {
+                          std::vector<std::uint8_t>* rgb, int max_threads) const {
   const std::size_t pixels = static_cast<std::size_t>(params_.width) * params_.height;
   COGREC_CHECK(rgb_view.radiance_rgb.size() == 3 * pixels, "rgb view has no radiance");
   rgb->resize(3 * pixels);
@@ -281,23 +343,23 @@ void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,
   // Auto-exposure: scale the mean luminance to the target, limited by the sensor's gain.
   double gain = 1.0;
   if (!params_.ideal) {
-    double luminance_sum = 0.0;
+    // Four running sums, so that the additions do not wait on one another.
+    double sums[4] = {0.0, 0.0, 0.0, 0.0};
     for (std::size_t i = 0; i < pixels; ++i) {
       const float* p = radiance + 3 * i;
-      luminance_sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      sums[i & 3] += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
     }
-    const double mean = luminance_sum / static_cast<double>(pixels);
+    const double mean = ((sums[0] + sums[1]) + (sums[2] + sums[3])) / static_cast<double>(pixels);
     gain = std::clamp(params_.rgb_target_level / std::max(mean, 1e-6), 0.05,
                       params_.rgb_max_gain);
   }
-  // Gamma encoding and the noise sigma, both per linear level (4096 levels of exposed signal).
-  constexpr int kLevels = 4096;
-  std::array<std::uint8_t, kLevels> encode{};
+  // The noise sigma per linear level of exposed signal (gamma_encode_ has the same levels).
+  constexpr int kLevels = kRgbLevels;
+  const std::uint8_t* encode = gamma_encode_.data();
   std::array<float, kLevels> sigma{};
   const double read_sigma = params_.rgb_read_noise * gain;
   for (int k = 0; k < kLevels; ++k) {
     const double signal = k / double(kLevels - 1);
-    encode[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(signal, 1.0 / params_.rgb_gamma)));
     sigma[k] = params_.ideal ? 0.0f
                              : static_cast<float>(std::sqrt(params_.rgb_shot_noise *
                                                                 params_.rgb_shot_noise * signal +
@@ -311,7 +373,7 @@ void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,
   const float gain_f = static_cast<float>(gain);
   std::uint8_t* out = rgb->data();
   const int W = params_.width;
-  ParallelRows(params_.height, [&](int row_begin, int row_end) {
+  ParallelRows(params_.height, max_threads, [&](int, int row_begin, int row_end) {
     for (std::size_t i = static_cast<std::size_t>(row_begin) * W;
          i < static_cast<std::size_t>(row_end) * W; ++i) {
       // One hash gives the pixel's three channel draws.

@@ -6,26 +6,34 @@
 
 namespace cogrec::sim {
 
-// Runs body(row_begin, row_end) over [0, rows) split into one contiguous band per hardware
-// thread. Plain threads, started per call, so no worker spins between frames and steals the
-// cores from the GL rasteriser. The split is fixed, so results never depend on scheduling.
+// How many row bands ParallelRows uses: one per hardware thread, at most max_threads when that
+// is positive, never more than there are rows.
+inline int RowBandCount(int rows, int max_threads) {
+  int threads = std::max(static_cast<int>(std::thread::hardware_concurrency()), 1);
+  if (max_threads > 0) threads = std::min(threads, max_threads);
+  return std::clamp(threads, 1, std::max(rows, 1));
+}
+
+// Runs body(band, row_begin, row_end) over [0, rows) split into RowBandCount(rows, max_threads)
+// contiguous bands, band 0 on the calling thread. Plain threads, started per call, so no worker
+// spins between frames and steals the cores from the GL rasteriser. The split is fixed, so
+// results never depend on scheduling.
 template <typename Body>
-void ParallelRows(int rows, const Body& body) {
-  const int threads =
-      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::max(rows, 1));
-  if (threads == 1) {
-    body(0, rows);
+void ParallelRows(int rows, int max_threads, const Body& body) {
+  const int bands = RowBandCount(rows, max_threads);
+  if (bands == 1) {
+    body(0, 0, rows);
     return;
   }
   std::vector<std::thread> workers;
-  workers.reserve(threads - 1);
-  const int band = (rows + threads - 1) / threads;
-  for (int t = 1; t < threads; ++t) {
-    const int begin = std::min(rows, t * band);
-    const int end = std::min(rows, begin + band);
-    workers.emplace_back([&body, begin, end] { body(begin, end); });
+  workers.reserve(bands - 1);
+  const int band_rows = (rows + bands - 1) / bands;
+  for (int band = 1; band < bands; ++band) {
+    const int begin = std::min(rows, band * band_rows);
+    const int end = std::min(rows, begin + band_rows);
+    workers.emplace_back([&body, band, begin, end] { body(band, begin, end); });
   }
-  body(0, std::min(rows, band));
+  body(0, 0, std::min(rows, band_rows));
   for (auto& worker : workers) worker.join();
 }
 

@@ -362,7 +362,10 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
-  gl.Disable(GL_CULL_FACE);
+  // The projection keeps the optical frame's y (down) as window rows, which mirrors the image:
+  // a face counter-clockwise seen from outside is clockwise in window coordinates.
+  gl.FrontFace(GL_CW);
+  gl.CullFace(GL_BACK);
 
   const bool shaded = request.color || request.labels;
   const GLuint program =
@@ -411,6 +414,14 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
       gl.Uniform3fv(tint_location, 1, mesh.tint.data());
       gl.Uniform1ui(label_location, instance.label);
       gl.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : r.white_texture);
+    }
+    if (instance.cull_back_faces) {
+      gl.Enable(GL_CULL_FACE);
+    } else {
+      // The projection keeps the optical frame's y (down) as window rows, which mirrors the image:
+  // a face counter-clockwise seen from outside is clockwise in window coordinates.
+  gl.FrontFace(GL_CW);
+  gl.CullFace(GL_BACK);
     }
     gl.BindVertexArray(mesh.vao);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

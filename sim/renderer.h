@@ -17,6 +17,9 @@ struct RenderInstance {
   int mesh_id = 0;
   RigidTransform X_WO = RigidTransform::Identity();  // mesh frame in the world
   std::uint16_t label = 0;                            // 0 = not an object
+  // A closed mesh whose faces run counter-clockwise seen from outside, always seen from outside
+  // (the room's boxes): its back faces are hidden by its front faces and are not drawn.
+  bool cull_back_faces = false;
 };
 
 // What to draw for one view.

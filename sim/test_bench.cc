@@ -1,6 +1,9 @@
 #include "sim/test_bench.h"
 
 #include <chrono>
+#include <exception>
+#include <future>
+#include <thread>
 
 #include "core/input_error.h"
 #include "sim/furniture.h"
@@ -14,7 +17,8 @@ void AddFurniture(const WorldConfig& world, Renderer* renderer,
   for (const FurnitureBox& box : FurnitureBoxes(world)) {
     const Eigen::Vector3f rgb = Eigen::Vector3d(box.rgb[0], box.rgb[1], box.rgb[2]).cast<float>();
     instances->push_back(
-        {renderer->AddMesh(MakeBoxMesh(box.size_m.cast<float>(), rgb)), box.X_WB, 0});
+        {renderer->AddMesh(MakeBoxMesh(box.size_m.cast<float>(), rgb)), box.X_WB, 0,
+         /*cull_back_faces=*/true});
   }
 }
 
@@ -62,49 +66,70 @@ Eigen::Vector3d TestBench::ObjectCentreW(const SettledObject& object) const {
   return object.X_WO * mesh_centre_O_.at(object.model);
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+}  // namespace
+
+// Draws one view into `images` and returns its wall time, drawn and read back [ms].
+double TestBench::RenderTimed(const RenderRequest& request, RenderImages* images) {
+  const auto start = Clock::now();
+  renderer_->Render(request, images);
+  return MsSince(start);
+}
+
+// The RGB camera's view: radiance and labels, no depth.
+void TestBench::RenderRgbView(const RigidTransform& X_WC, Views* views) {
+  RenderRequest request;
+  request.intrinsics = kinect_.rgb_intrinsics();
+  request.X_WC = X_WC;
+  request.depth = false;
+  views->rgb_ms = RenderTimed(request, &views->rgb);
+}
+
+// Depth on the depth camera's grid, seen from X_WC: the depth camera's own view (with the
+// incidence) or the IR projector's (depth only).
+RenderRequest TestBench::DepthGridRequest(const RigidTransform& X_WC, bool incidence) const {
+  RenderRequest request;
+  request.intrinsics = kinect_.depth_intrinsics();
+  request.X_WC = X_WC;
+  request.color = false;
+  request.labels = false;
+  request.incidence = incidence;
+  return request;
+}
+
+void TestBench::RenderDepthView(const RigidTransform& X_WD, Views* views) {
+  views->depth_ms = RenderTimed(DepthGridRequest(X_WD, /*incidence=*/true), &views->depth);
+}
+
+// The projector's view, for the projector shadow; none in ideal mode.
+void TestBench::RenderProjectorView(const RigidTransform& X_WD, Views* views) {
+  views->projector_ms = 0.0;
+  if (kinect_.params().ideal) return;
+  views->projector_ms =
+      RenderTimed(DepthGridRequest(X_WD * kinect_.X_DP(), /*incidence=*/false), &views->projector);
+}
+
 void TestBench::RenderViews(const BasePose2d& base, double pan_rad, double tilt_rad,
                             Views* views, RigidTransform* X_WC, RigidTransform* X_WD) {
   const RigidTransform X_WB = base.ToTransform();
   *X_WC = robot_.X_WRgb(X_WB, pan_rad, tilt_rad);
   *X_WD = robot_.X_WDepth(X_WB, pan_rad, tilt_rad);
-
-  RenderRequest rgb_request;
-  rgb_request.intrinsics = kinect_.rgb_intrinsics();
-  rgb_request.X_WC = *X_WC;
-  rgb_request.depth = false;
-  using Clock = std::chrono::steady_clock;
-  auto elapsed_ms = [](Clock::time_point since) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
-  };
-  auto start = Clock::now();
-  renderer_->Render(rgb_request, &views->rgb);
-  views->rgb_ms = elapsed_ms(start);
-
-  RenderRequest depth_request;
-  depth_request.intrinsics = kinect_.depth_intrinsics();
-  depth_request.X_WC = *X_WD;
-  depth_request.color = false;
-  depth_request.labels = false;
-  start = Clock::now();
-  renderer_->Render(depth_request, &views->depth);
-  views->depth_ms = elapsed_ms(start);
-  if (!kinect_.params().ideal) {
-    RenderRequest projector_request = depth_request;
-    projector_request.X_WC = *X_WD * kinect_.X_DP();
-    projector_request.incidence = false;
-    start = Clock::now();
-    renderer_->Render(projector_request, &views->projector);
-    views->projector_ms = elapsed_ms(start);
-  }
+  RenderRgbView(*X_WC, views);
+  RenderDepthView(*X_WD, views);
+  RenderProjectorView(*X_WD, views);
 }
 
 void TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
                             const RigidTransform& X_WD, std::uint64_t noise_seed, SimFrame* out) {
   RgbdFrame& frame = out->frame;
-  frame.rgb_intrinsics = kinect_.rgb_intrinsics();
-  frame.depth_intrinsics = kinect_.depth_intrinsics();
-  frame.X_WC = X_WC;
-  frame.X_WD = X_WD;
+  SetFrameGeometry(X_WC, X_WD, &frame);
   kinect_.MakeDepth(views.depth, kinect_.params().ideal ? views.depth : views.projector,
                     noise_seed, &frame.raw_disparity, &frame.depth_raw_m);
   kinect_.RegisterDepth(frame.depth_raw_m, X_WC.inverse() * X_WD, &frame.depth_registered_m);
@@ -112,13 +137,85 @@ void TestBench::ApplySensor(const Views& views, const RigidTransform& X_WC,
   out->labels = views.rgb.labels;
 }
 
+void TestBench::SetFrameGeometry(const RigidTransform& X_WC, const RigidTransform& X_WD,
+                                 RgbdFrame* frame) const {
+  frame->rgb_intrinsics = kinect_.rgb_intrinsics();
+  frame->depth_intrinsics = kinect_.depth_intrinsics();
+  frame->X_WC = X_WC;
+  frame->X_WD = X_WD;
+}
+
+// One core draws (depth view, projector view, RGB view) while a worker runs the depth stages as
+// soon as their inputs exist: the readings after the depth view, the projector shadow after the
+// projector view, then the registration. The RGB stage follows the RGB view on the GL thread.
+void TestBench::CaptureInto(const BasePose2d& base, double pan_rad, double tilt_rad,
+                            std::uint64_t noise_seed, Views* views, SimFrame* out,
+                            CaptureTimings* timings) {
+  const RigidTransform X_WB = base.ToTransform();
+  const RigidTransform X_WC = robot_.X_WRgb(X_WB, pan_rad, tilt_rad);
+  const RigidTransform X_WD = robot_.X_WDepth(X_WB, pan_rad, tilt_rad);
+  RgbdFrame& frame = out->frame;
+  SetFrameGeometry(X_WC, X_WD, &frame);
+  RenderDepthView(X_WD, views);
+
+  // The worker reads views->depth and, once projector_ready, views->projector; it writes only
+  // the frame's depth fields and views->depth_source. The GL thread writes the other views.
+  std::promise<void> projector_ready;
+  std::shared_future<void> projector_done = projector_ready.get_future().share();
+  double depth_sensor_ms = 0.0;
+  std::exception_ptr depth_error;
+  std::thread depth_worker([&] {
+    try {
+      const auto start = Clock::now();
+      // One thread each: the other core is drawing.
+      kinect_.MakeUnshadowedDepth(views->depth, noise_seed, &frame.raw_disparity,
+                                  &frame.depth_raw_m, &views->depth_source, 1);
+      depth_sensor_ms = MsSince(start);
+      projector_done.get();  // rethrows when the projector view failed
+      const auto resumed = Clock::now();
+      kinect_.ApplyProjectorShadow(views->depth, views->projector, views->depth_source,
+                                   &frame.raw_disparity, &frame.depth_raw_m, 1);
+      kinect_.RegisterDepth(frame.depth_raw_m, X_WC.inverse() * X_WD, &frame.depth_registered_m,
+                            1);
+      depth_sensor_ms += MsSince(resumed);
+    } catch (...) {
+      depth_error = std::current_exception();
+    }
+  });
+  try {
+    try {
+      RenderProjectorView(X_WD, views);
+    } catch (...) {
+      projector_ready.set_exception(std::current_exception());
+      throw;
+    }
+    projector_ready.set_value();
+    RenderRgbView(X_WC, views);
+  } catch (...) {
+    depth_worker.join();
+    throw;
+  }
+  // The RGB stage on this thread while the worker finishes the depth stages.
+  const auto start = Clock::now();
+  kinect_.MakeRgb(views->rgb, noise_seed, &frame.rgb, 1);
+  out->labels = views->rgb.labels;
+  const double rgb_sensor_ms = MsSince(start);
+  depth_worker.join();
+  if (depth_error) std::rethrow_exception(depth_error);
+  if (timings != nullptr) {
+    timings->rgb_view_ms = views->rgb_ms;
+    timings->depth_view_ms = views->depth_ms;
+    timings->projector_view_ms = views->projector_ms;
+    timings->depth_sensor_ms = depth_sensor_ms;
+    timings->rgb_sensor_ms = rgb_sensor_ms;
+  }
+}
+
 SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_rad) {
-  Views views;
-  RigidTransform X_WC, X_WD;
-  RenderViews(base, pan_rad, tilt_rad, &views, &X_WC, &X_WD);
   const std::uint64_t noise_seed = (static_cast<std::uint64_t>(seed_) << 32) ^ frame_count_;
+  Views views;
   SimFrame frame;
-  ApplySensor(views, X_WC, X_WD, noise_seed, &frame);
+  CaptureInto(base, pan_rad, tilt_rad, noise_seed, &views, &frame);
   frame.frame.timestamp_s = static_cast<double>(frame_count_) / kinect_.params().frame_rate_hz;
   ++frame_count_;
   return frame;

@@ -59,6 +59,8 @@ class TestBench {
   // The three ideal views a capture renders, for benchmarks that time the stages apart.
   struct Views {
     RenderImages rgb, depth, projector;
+    // For each depth pixel, the depth-view pixel its reading comes from (a capture's scratch).
+    std::vector<std::uint32_t> depth_source;
     // Wall time of each view, drawn and read back [ms].
     double rgb_ms = 0.0, depth_ms = 0.0, projector_ms = 0.0;
   };
@@ -68,7 +70,29 @@ class TestBench {
   void ApplySensor(const Views& views, const RigidTransform& X_WC, const RigidTransform& X_WD,
                    std::uint64_t noise_seed, SimFrame* out);
 
+  // Where a pipelined capture spent its time [ms]: the views on the GL thread, the depth stages
+  // (noise, shadows, quantisation, registration) on a worker while the RGB view is drawn, and
+  // the RGB stage after both.
+  struct CaptureTimings {
+    double rgb_view_ms = 0.0, depth_view_ms = 0.0, projector_view_ms = 0.0;
+    double depth_sensor_ms = 0.0, rgb_sensor_ms = 0.0;
+  };
+  // The same frame as RenderViews followed by ApplySensor, bit for bit, with the depth stages
+  // overlapping the RGB view. `views` and `out` keep their buffers from call to call.
+  void CaptureInto(const BasePose2d& base, double pan_rad, double tilt_rad,
+                   std::uint64_t noise_seed, Views* views, SimFrame* out,
+                   CaptureTimings* timings = nullptr);
+
  private:
+  double RenderTimed(const RenderRequest& request, RenderImages* images);
+  RenderRequest DepthGridRequest(const RigidTransform& X_WC, bool incidence) const;
+  void RenderRgbView(const RigidTransform& X_WC, Views* views);
+  void RenderDepthView(const RigidTransform& X_WD, Views* views);
+  void RenderProjectorView(const RigidTransform& X_WD, Views* views);
+  // The frame's intrinsics and camera poses.
+  void SetFrameGeometry(const RigidTransform& X_WC, const RigidTransform& X_WD,
+                        RgbdFrame* frame) const;
+
   WorldConfig world_;
   unsigned seed_;
   RobotModel robot_;

@@ -1,5 +1,10 @@
 #include "sim/gl/gl_context.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
 #include "core/input_error.h"
 #include "sim/gl/egl_context.h"
 #include "sim/gl/osmesa_context.h"
@@ -39,7 +44,27 @@ void GlContext::LoadFunctions(ProcLoader load, const std::string& platform_detai
   }
 }
 
+namespace {
+
+// llvmpipe, Mesa's CPU rasteriser, starts one rasteriser thread per core unless LP_NUM_THREADS
+// says otherwise, and reads it when it creates its first screen. A capture keeps two threads busy
+// itself (the GL thread, which rasterises when llvmpipe has no threads of its own, and the Kinect
+// depth worker), so unless the user chose, llvmpipe gets the cores beyond those two. On the
+// project's 2-core machine that is none: its two threads made a full frame 27 % slower
+// (15.8 ms against 12.4 ms, docs/benchmarks.md). No effect on a GPU driver.
+void ChooseLlvmpipeThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::getenv("LP_NUM_THREADS") != nullptr) return;
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    setenv("LP_NUM_THREADS", std::to_string(std::max(cores - 2, 0)).c_str(), /*overwrite=*/0);
+  });
+}
+
+}  // namespace
+
 std::unique_ptr<GlContext> MakeGlContext(GlContextKind kind) {
+  ChooseLlvmpipeThreads();
   switch (kind) {
     case GlContextKind::kOsmesa:
       return MakeOsmesaContext();

@@ -66,7 +66,8 @@ class GlContextError : public std::runtime_error {
 
 // Creates and makes current a context of `kind`. EGL prefers an NVIDIA device (EGL device
 // platform) and otherwise uses Mesa's surfaceless platform; COGREC_EGL_DEVICE=<index> forces a
-// device. Throws GlContextError saying which backend failed and why.
+// device. Throws GlContextError saying which backend failed and why. Unless LP_NUM_THREADS is
+// set, sets it for Mesa's llvmpipe to the cores beyond two (see gl_context.cc).
 std::unique_ptr<GlContext> MakeGlContext(GlContextKind kind);
 
 }  // namespace cogrec::sim

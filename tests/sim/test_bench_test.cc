@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -124,6 +125,51 @@ TEST(TestBenchTest, SameSeedSameFrames) {
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(0, std::memcmp(a.frame.depth_registered_m.data(), b.frame.depth_registered_m.data(),
                            a.frame.depth_registered_m.size() * sizeof(float)));
+}
+
+// Capture overlaps the depth stages with the RGB view on two threads; the frame must be the one
+// the stages make one after another, bit for bit, and no stage may depend on its thread count.
+TEST(TestBenchTest, PipelinedCaptureEqualsTheStagesInTurn) {
+  TestBench bench(LoadWorldConfig(kRoom), {});
+  const RobotConfig& robot = bench.world().robot;
+  const BasePose2d base{robot.start_x_m, robot.start_y_m, robot.start_yaw_rad};
+  constexpr std::uint64_t kSeed = 12345;
+  TestBench::Views views;
+  RigidTransform X_WC, X_WD;
+  bench.RenderViews(base, robot.start_pan_rad, robot.start_tilt_rad, &views, &X_WC, &X_WD);
+  SimFrame in_turn;
+  bench.ApplySensor(views, X_WC, X_WD, kSeed, &in_turn);
+  TestBench::Views pipelined_views;
+  SimFrame pipelined;
+  TestBench::CaptureTimings timings;
+  bench.CaptureInto(base, robot.start_pan_rad, robot.start_tilt_rad, kSeed, &pipelined_views,
+                    &pipelined, &timings);
+  EXPECT_EQ(in_turn.frame.rgb, pipelined.frame.rgb);
+  EXPECT_EQ(in_turn.frame.raw_disparity, pipelined.frame.raw_disparity);
+  EXPECT_EQ(in_turn.labels, pipelined.labels);
+  ASSERT_EQ(in_turn.frame.depth_registered_m.size(), pipelined.frame.depth_registered_m.size());
+  EXPECT_EQ(0, std::memcmp(in_turn.frame.depth_registered_m.data(),
+                           pipelined.frame.depth_registered_m.data(),
+                           in_turn.frame.depth_registered_m.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(in_turn.frame.depth_raw_m.data(), pipelined.frame.depth_raw_m.data(),
+                           in_turn.frame.depth_raw_m.size() * sizeof(float)));
+  EXPECT_GT(timings.depth_sensor_ms, 0.0);
+  EXPECT_GT(timings.rgb_view_ms, 0.0);
+
+  const KinectModel& kinect = bench.kinect();
+  for (const int threads : {1, 3}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    std::vector<std::uint16_t> raw;
+    std::vector<float> depth, registered;
+    std::vector<std::uint8_t> rgb;
+    kinect.MakeDepth(views.depth, views.projector, kSeed, &raw, &depth, threads);
+    kinect.RegisterDepth(depth, X_WC.inverse() * X_WD, &registered, threads);
+    kinect.MakeRgb(views.rgb, kSeed, &rgb, threads);
+    EXPECT_EQ(in_turn.frame.raw_disparity, raw);
+    EXPECT_EQ(0, std::memcmp(in_turn.frame.depth_registered_m.data(), registered.data(),
+                             registered.size() * sizeof(float)));
+    EXPECT_EQ(in_turn.frame.rgb, rgb);
+  }
 }
 
 TEST(TestBenchTest, EveryObjectInViewIsLabelled) {
