@@ -11,8 +11,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "errand/scenario.h"
 #include "recognition/baseline_pipeline.h"
 #include "recognition/cloud_io.h"
+#include "recognition/feature_models.h"
 #include "recognition/front_end.h"
 #include "recognition/recognizer.h"
 #include "sim/test_bench.h"
@@ -83,9 +85,11 @@ BENCHMARK(BM_ClassicPclPipeline)->Unit(benchmark::kMillisecond);
 }  // namespace cogrec::recognition
 
 // BM_Recognize/total/<frame>: the whole recognizer (front end, occlusion boundary cells, the
-// features of every object, the scene observation; fusion needs trained models and is not timed
-// here) on the mOSD frame and on a rendered frame of the HomeMate room from the robot's start,
-// with the time of each stage as counters [ms].
+// features of every object, the scene observation) on the mOSD frame and on a rendered frame of
+// the HomeMate room from the robot's start, with the time of each stage as counters [ms]; without
+// models, so no object is classified. BM_Recognize/total_with_models/<frame>: the same with the
+// build's trained object models and the yellow cup as target, so fusion (SIFT matching against
+// every model's bank, the geometric and colour likelihoods, equation (1)) is timed too.
 namespace cogrec::recognition {
 namespace {
 
@@ -108,7 +112,7 @@ const RecognizerInput* RoomFrame() {
   return input.get();
 }
 
-void BM_RecognizeTotal(benchmark::State& state, bool room) {
+void BM_RecognizeTotal(benchmark::State& state, bool room, bool with_models) {
   RecognizerInput mosd;
   const RecognizerInput* input = nullptr;
   if (room) {
@@ -119,7 +123,16 @@ void BM_RecognizeTotal(benchmark::State& state, bool room) {
     mosd.cloud = *cloud;
     input = &mosd;
   }
-  const Recognizer recognizer;
+  std::optional<ObjectModelSet> models;
+  if (with_models) {
+    try {
+      models = ReadObjectModels(errand::DefaultObjectModelsPath());
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+  }
+  const Recognizer recognizer({}, models, with_models ? "yellow_cup" : "");
   std::map<std::string, double> stage_ms;
   for (auto _ : state) {
     const RecognitionResult result = recognizer.Recognize(input->cloud, input->X_WC, input->intrinsics);
@@ -129,11 +142,17 @@ void BM_RecognizeTotal(benchmark::State& state, bool room) {
   for (const auto& [stage, ms] : stage_ms) state.counters[stage + "_ms"] = ms / state.iterations();
 }
 
-BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd, false)
+BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd, false, false)
     ->Name("BM_Recognize/total/mosd")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RecognizeTotal, room, true)
+BENCHMARK_CAPTURE(BM_RecognizeTotal, room, true, false)
     ->Name("BM_Recognize/total/room")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd_models, false, true)
+    ->Name("BM_Recognize/total_with_models/mosd")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RecognizeTotal, room_models, true, true)
+    ->Name("BM_Recognize/total_with_models/room")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
