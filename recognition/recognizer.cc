@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
+#include <utility>
 
 #include "core/input_error.h"
 #include "recognition/colour_features.h"
@@ -60,6 +62,115 @@ Recognizer::Recognizer(const RecognizerParams& params, std::optional<ObjectModel
   }
 }
 
+RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                     const ContextSegments& cs, int s, AnalysisMs* ms) const {
+  AnalysisMs local;
+  if (ms == nullptr) ms = &local;
+  RecognizedObject object;
+  object.segment_index = s;
+  const ObjectSegment& segment = cs.segments[s];
+  auto start = Clock::now();
+  object.occlusion = FindOcclusionBoundary(cloud, K, cs.context, cs.octree, segment, cs.segments,
+                                           params_.occlusion);
+  for (int f = 0; f < kFeatureCount; ++f) {
+    object.confidence[f] = FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
+  }
+  ms->occlusion += MsSince(start);
+
+  start = Clock::now();
+  object.features.geometric = ComputeGeometricFeatures(cs.octree, segment, cs.context);
+  object.features.colour = ComputeColourFeatures(cloud, segment);
+  object.features.sift = ComputeSiftFeatures(cloud, segment);
+  ms->features += MsSince(start);
+
+  // Fusion (equation 1): each feature's likelihoods pulled toward 0.5 by how much occlusion
+  // affects it, equiprobable priors over the models.
+  start = Clock::now();
+  if (models_) {
+    const std::size_t n = models_->objects.size();
+    const std::vector<double> priors(n, 1.0 / static_cast<double>(n));
+    object.likelihoods = Likelihoods(*models_, object.features);
+    for (int k = 0; k < kFeatureRowCount; ++k) {
+      for (double& l : object.likelihoods.per_feature[k]) {
+        l = ScaleTowardHalf(l, object.confidence[k]);
+      }
+    }
+    object.posteriors = Posteriors(object.likelihoods, priors);
+    object.best_model = static_cast<int>(
+        std::max_element(object.posteriors.begin(), object.posteriors.end()) -
+        object.posteriors.begin());
+  }
+  ms->fusion += MsSince(start);
+  return object;
+}
+
+void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                       ContextSegments* cs,
+                                       std::vector<RecognizedObject>* objects) const {
+  std::set<std::pair<int, int>> rejected;  // by segment id, smaller first
+  for (bool merged = true; merged;) {
+    merged = false;
+    std::vector<ObjectSegment>& segments = cs->segments;
+    for (std::size_t a = 0; a < objects->size() && !merged; ++a) {
+      const RecognizedObject& occluded = (*objects)[a];
+      for (const OcclusionBoundaryCell& obc : occluded.occlusion.cells) {
+        const auto b_it = std::find_if(segments.begin(), segments.end(), [&](const auto& seg) {
+          return seg.id == obc.occluder_segment_id;
+        });
+        if (obc.occluder_segment_id == 0 || b_it == segments.end()) continue;
+        const std::size_t b = static_cast<std::size_t>(b_it - segments.begin());
+        const RecognizedObject& occluder = (*objects)[b];
+        const int model = occluded.best_model;
+        const std::pair<int, int> pair = std::minmax(segments[a].id, segments[b].id);
+        if (model < 0 || occluder.best_model != model || rejected.count(pair)) continue;
+        // The union, as the segmentation would have made it, in the list in place of the parts.
+        ContextSegments joined{cs->context, cs->octree, {}};
+        ObjectSegment whole;
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+          if (k != a && k != b) joined.segments.push_back(segments[k]);
+        }
+        for (const ObjectSegment* part : {&segments[a], &segments[b]}) {
+          whole.cells.insert(whole.cells.end(), part->cells.begin(), part->cells.end());
+          whole.pixels.insert(whole.pixels.end(), part->pixels.begin(), part->pixels.end());
+          whole.centroid_C += part->point_count * part->centroid_C;
+          whole.point_count += part->point_count;
+        }
+        whole.centroid_C /= std::max(whole.point_count, 1);
+        std::sort(whole.cells.begin(), whole.cells.end());
+        std::sort(whole.pixels.begin(), whole.pixels.end());
+        whole.id = std::min(segments[a].id, segments[b].id);
+        joined.segments.push_back(whole);
+        const RecognizedObject trial =
+            Analyse(cloud, K, joined, static_cast<int>(joined.segments.size()) - 1);
+        // The union must explain the pixels at least as well as the better part alone.
+        const double stronger =
+            std::max(occluded.posteriors[model], occluder.posteriors[model]);
+        if (trial.best_model != model || trial.posteriors[model] < stronger) {
+          rejected.insert(pair);
+          continue;
+        }
+        // Accepted: renumber by decreasing point count, as the segmentation numbers them, and
+        // analyse every segment of the context again (occluder ids changed).
+        std::stable_sort(joined.segments.begin(), joined.segments.end(),
+                         [](const ObjectSegment& x, const ObjectSegment& y) {
+                           return x.point_count > y.point_count;
+                         });
+        for (std::size_t k = 0; k < joined.segments.size(); ++k) {
+          joined.segments[k].id = static_cast<int>(k) + 1;
+        }
+        segments = std::move(joined.segments);
+        objects->clear();
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+          objects->push_back(Analyse(cloud, K, *cs, static_cast<int>(k)));
+        }
+        rejected.clear();
+        merged = true;
+        break;
+      }
+    }
+  }
+}
+
 RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
                                         const std::optional<RigidTransform>& X_WC,
                                         const std::optional<CameraIntrinsics>& intrinsics) const {
@@ -82,60 +193,34 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
     result.front_end.push_back({std::move(context), std::move(octree), std::move(segments)});
   }
 
-  start = Clock::now();
-  std::vector<std::vector<SegmentOcclusion>> occlusion(result.front_end.size());
-  int id = 0;
+  // Each segment's occlusion boundary cells, features and posteriors; then parts of one object
+  // joined (their time counts as fusion).
+  std::vector<std::vector<RecognizedObject>> analysed(result.front_end.size());
+  AnalysisMs analysis_ms;
   for (std::size_t c = 0; c < result.front_end.size(); ++c) {
     const ContextSegments& cs = result.front_end[c];
     for (std::size_t s = 0; s < cs.segments.size(); ++s) {
-      occlusion[c].push_back(FindOcclusionBoundary(cloud, K, cs.context, cs.octree,
-                                                   cs.segments[s], cs.segments,
-                                                   params_.occlusion));
-      RecognizedObject object;
+      analysed[c].push_back(Analyse(cloud, K, cs, static_cast<int>(s), &analysis_ms));
+    }
+    if (models_ && params_.merge_parts_of_one_object) {
+      start = Clock::now();
+      MergePartsOfOneObject(cloud, K, &result.front_end[c], &analysed[c]);
+      result.timings[kFusion].ms += MsSince(start);
+    }
+  }
+  result.timings[kOcclusion].ms += analysis_ms.occlusion;
+  result.timings[kFeatures].ms += analysis_ms.features;
+  result.timings[kFusion].ms += analysis_ms.fusion;
+  std::vector<std::vector<SegmentOcclusion>> occlusion(result.front_end.size());
+  int id = 0;
+  for (std::size_t c = 0; c < result.front_end.size(); ++c) {
+    for (RecognizedObject& object : analysed[c]) {
       object.id = ++id;
       object.context_index = static_cast<int>(c);
-      object.segment_index = static_cast<int>(s);
-      object.occlusion = occlusion[c].back();
-      for (int f = 0; f < kFeatureCount; ++f) {
-        object.confidence[f] =
-            FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
-      }
+      occlusion[c].push_back(object.occlusion);
       result.objects.push_back(std::move(object));
     }
   }
-  result.timings[kOcclusion].ms = MsSince(start);
-
-  // Features of every segment.
-  start = Clock::now();
-  for (RecognizedObject& object : result.objects) {
-    const ContextSegments& cs = result.front_end[object.context_index];
-    const ObjectSegment& segment = cs.segments[object.segment_index];
-    object.features.geometric = ComputeGeometricFeatures(cs.octree, segment, cs.context);
-    object.features.colour = ComputeColourFeatures(cloud, segment);
-    object.features.sift = ComputeSiftFeatures(cloud, segment);
-  }
-  result.timings[kFeatures].ms = MsSince(start);
-
-  // Fusion (equation 1): each feature's likelihoods pulled toward 0.5 by how much occlusion
-  // affects it, equiprobable priors over the models.
-  start = Clock::now();
-  if (models_) {
-    const std::size_t n = models_->objects.size();
-    const std::vector<double> priors(n, 1.0 / static_cast<double>(n));
-    for (RecognizedObject& object : result.objects) {
-      object.likelihoods = Likelihoods(*models_, object.features);
-      for (int k = 0; k < kFeatureRowCount; ++k) {
-        for (double& l : object.likelihoods.per_feature[k]) {
-          l = ScaleTowardHalf(l, object.confidence[k]);
-        }
-      }
-      object.posteriors = Posteriors(object.likelihoods, priors);
-      object.best_model = static_cast<int>(
-          std::max_element(object.posteriors.begin(), object.posteriors.end()) -
-          object.posteriors.begin());
-    }
-  }
-  result.timings[kFusion].ms = MsSince(start);
 
   start = Clock::now();
   result.world_known = X_WC.has_value();

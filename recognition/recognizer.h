@@ -19,6 +19,13 @@ namespace cogrec::recognition {
 struct RecognizerParams {
   FrontEndParams front_end;
   OcclusionParams occlusion;
+  // With models: two segments of one context that border each other as occluder and occluded
+  // (an OBC of one names the other), that best-match the same model, and whose union matches it
+  // at least as well as the better part alone, are one object that the segmentation split by its
+  // own shape (a bowl's near rim hides its inside) and become one segment. The union's
+  // occlusion, features and posteriors are computed anew; two touching objects, even two of a
+  // kind, do not pass, since their union measures like neither.
+  bool merge_parts_of_one_object = true;
 
   // False, with a message naming the field and the rule, when a value is out of range.
   bool IsValid(std::string* error) const;
@@ -82,6 +89,17 @@ class Recognizer {
                               const std::optional<CameraIntrinsics>& intrinsics) const;
 
  private:
+  // Occlusion boundary cells, features and (with models) fusion of segments[s] of `cs`; the
+  // time of each of the three is added to `ms` when given.
+  struct AnalysisMs {
+    double occlusion = 0.0, features = 0.0, fusion = 0.0;
+  };
+  RecognizedObject Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                           const ContextSegments& cs, int s, AnalysisMs* ms = nullptr) const;
+  // RecognizerParams::merge_parts_of_one_object on one context's segments and their analyses.
+  void MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                             ContextSegments* cs, std::vector<RecognizedObject>* objects) const;
+
   RecognizerParams params_;
   std::optional<ObjectModelSet> models_;
   std::string target_;

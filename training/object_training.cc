@@ -310,6 +310,7 @@ EvaluationReport EvaluateRecognition(const sim::WorldConfig& base_world,
                       scored.best_match = names[best];
                       scored.best_posterior = posteriors[best];
                       scored.true_posterior = posteriors[truth];
+                      scored.likelihoods = matched->likelihoods;
                     }
                     report.views.push_back(std::move(scored));
                   });

@@ -87,6 +87,8 @@ struct EvaluatedView {
   std::string best_match;        // empty when the object was not segmented
   double best_posterior = 0.0;
   double true_posterior = 0.0;   // posterior of the model of the object itself
+  // What the posteriors came from (empty when not segmented): P(M_k | c = o_i) per feature row.
+  recognition::FeatureLikelihoods likelihoods;
 };
 
 struct EvaluationReport {

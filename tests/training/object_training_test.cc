@@ -3,6 +3,7 @@
 // still recognise most targets in dim light.
 #include "training/object_training.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -63,6 +64,27 @@ class ObjectTrainingTest : public ::testing::Test {
     return params;
   }
 
+  // Under the bar: the feature rows where a rival's likelihood beats the object's own the most.
+  static void PrintWeakest(const EvaluatedView& v) {
+    const recognition::FeatureLikelihoods& L = v.likelihoods;
+    const auto truth = static_cast<std::size_t>(
+        std::find(L.objects.begin(), L.objects.end(), v.view.object) - L.objects.begin());
+    for (std::size_t k = 0; k < L.per_feature.size(); ++k) {
+      double rival = 0.0;
+      std::string who;
+      for (std::size_t i = 0; i < L.objects.size(); ++i) {
+        if (i != truth && L.per_feature[k][i] > rival) rival = L.per_feature[k][i], who = L.objects[i];
+      }
+      if (rival > 2.0 * L.per_feature[k][truth]) {
+        const std::string row = k < recognition::GeometricFeatures::kCount
+                                    ? recognition::GeometricFeatures::kNames[k]
+                                    : (k == recognition::kColourFeatureRow ? "colour" : "sift");
+        std::cout << "      " << row << ": own " << L.per_feature[k][truth] << ", " << who << " "
+                  << rival << "\n";
+      }
+    }
+  }
+
   static void Print(const std::string& title, const EvaluationReport& report) {
     std::cout << title << " (" << report.seconds << " s)\n" << report.ConfusionMatrixText();
     for (const EvaluatedView& v : report.views) {
@@ -71,6 +93,7 @@ class ObjectTrainingTest : public ::testing::Test {
                 << " az=" << v.view.azimuth_rad << " -> "
                 << (v.best_match.empty() ? "(not segmented)" : v.best_match)
                 << " p=" << v.best_posterior << " p_true=" << v.true_posterior << "\n";
+      if (v.true_posterior < kMinPosterior && !v.likelihoods.objects.empty()) PrintWeakest(v);
     }
   }
 
@@ -109,11 +132,11 @@ TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
 }
 
 // The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 55 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors; 23 of
-// 66 before): all views for blue_box, cereal_box_b, orange_jar, purple_prism, red_can,
-// tall_bottle_a and yellow_cup; 5/6 green_bottle; 4/6 tall_bottle_b; 2/6 cereal_box_a and
-// white_bowl (the 11 posteriors below the bar lie between 0.22 and 0.896). Enable it once the
-// models or the fusion reach it.
+// 58 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
+// one object joined; 23 of 66 at first): all views for blue_box, cereal_box_b, orange_jar,
+// purple_prism, red_can, tall_bottle_a, white_bowl and yellow_cup; 5/6 green_bottle; 4/6
+// tall_bottle_b; 1/6 cereal_box_a (its top width and colour vary with the side seen). Enable it
+// once the models or the fusion reach it.
 TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();

@@ -1,0 +1,123 @@
+// Parts of one object joined by their models (RecognizerParams::merge_parts_of_one_object): the
+// white bowl seen into from 1.1 m splits into its outer wall and its inside, the near rim
+// occluding the inside; with the build's trained models the two become one segment recognised as
+// the bowl. In the cluttered room no segment may come to span two objects.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "errand/scenario.h"
+#include "recognition/feature_models.h"
+#include "recognition/recognizer.h"
+#include "sim/test_bench.h"
+#include "training/solo_views.h"
+
+namespace cogrec::training {
+namespace {
+
+using recognition::RecognitionResult;
+using recognition::Recognizer;
+using recognition::RecognizerParams;
+
+const std::string kRoom = std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml";
+
+struct Look {
+  sim::SimFrame frame;
+  recognition::OrganizedCloud cloud;
+};
+
+Look Capture(sim::TestBench* bench, const BasePose2d& base, double tilt_rad) {
+  Look look;
+  look.frame = bench->Capture(base, 0.0, tilt_rad);
+  look.cloud = recognition::CloudFromFrame(look.frame.frame);
+  return look;
+}
+
+RecognitionResult Recognise(const Look& look, bool merge) {
+  RecognizerParams params;
+  params.merge_parts_of_one_object = merge;
+  const Recognizer recognizer(params,
+                              recognition::ReadObjectModels(errand::DefaultObjectModelsPath()));
+  return recognizer.Recognize(look.cloud, look.frame.frame.X_WC, look.frame.frame.rgb_intrinsics);
+}
+
+// Segments (by id) holding at least `min_pixels` pixels of `label`.
+std::vector<int> SegmentsOn(const RecognitionResult& result, const std::vector<std::uint16_t>& labels,
+                            std::uint16_t label, int min_pixels) {
+  std::map<int, int> count;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] == label && result.segments_image[i] != 0) ++count[result.segments_image[i]];
+  }
+  std::vector<int> ids;
+  for (const auto& [id, n] : count) {
+    if (n >= min_pixels) ids.push_back(id);
+  }
+  return ids;
+}
+
+TEST(PartMergeTest, BowlSplitByItsRimIsOneObject) {
+  sim::TestBench bench(SoloWorld(sim::LoadWorldConfig(kRoom), "white_bowl", 1.0, 2), {});
+  // From 1.1 m at azimuth -49 deg about the table centre, looking 20 deg down into the bowl.
+  const Look look = Capture(&bench, {1.821, 0.969, 130.93 * M_PI / 180.0}, -20.0 * M_PI / 180.0);
+
+  const RecognitionResult split = Recognise(look, /*merge=*/false);
+  const std::vector<int> parts = SegmentsOn(split, look.frame.labels, 1, 50);
+  ASSERT_EQ(parts.size(), 2u) << "the view no longer splits the bowl: choose another";
+  double best_part = 0.0;
+  for (int id : parts) {
+    const recognition::RecognizedObject& part = split.objects[id - 1];
+    ASSERT_GE(part.best_model, 0);
+    EXPECT_EQ(split.observation.objects[id - 1].best_match, "white_bowl");
+    best_part = std::max(best_part, part.posteriors[part.best_model]);
+  }
+  // The split's mark: one part's occlusion boundary cells name the other as their occluder.
+  int named = 0;
+  for (int id : parts) {
+    const int other = id == parts.front() ? parts.back() : parts.front();
+    for (const auto& cell : split.objects[id - 1].occlusion.cells) {
+      named += cell.occluder_segment_id == other;
+    }
+  }
+  EXPECT_GT(named, 0);
+
+  const RecognitionResult merged = Recognise(look, /*merge=*/true);
+  const std::vector<int> whole = SegmentsOn(merged, look.frame.labels, 1, 50);
+  ASSERT_EQ(whole.size(), 1u);
+  const recognition::RecognizedObject& bowl = merged.objects[whole.front() - 1];
+  EXPECT_EQ(merged.observation.objects[whole.front() - 1].best_match, "white_bowl");
+  EXPECT_GE(bowl.posteriors[bowl.best_model], best_part);
+  EXPECT_GE(bowl.posteriors[bowl.best_model], 0.9);
+  EXPECT_EQ(merged.objects.size() + 1, split.objects.size());
+}
+
+// Every segment of the room's first look, with and without the merge, lies on one object.
+TEST(PartMergeTest, NoSegmentSpansTwoObjectsInTheRoom) {
+  sim::TestBench bench(sim::LoadWorldConfig(kRoom), {});
+  const sim::RobotConfig& start = bench.world().robot;
+  for (const BasePose2d& base : {BasePose2d{start.start_x_m, start.start_y_m, start.start_yaw_rad},
+                                 BasePose2d{1.925, 1.325, 150.07 * M_PI / 180.0}}) {
+    const Look look = Capture(&bench, base, -20.0 * M_PI / 180.0);
+    for (bool merge : {false, true}) {
+      const RecognitionResult result = Recognise(look, merge);
+      std::map<int, std::map<std::uint16_t, int>> on_label;  // segment id -> label -> pixels
+      for (std::size_t i = 0; i < look.frame.labels.size(); ++i) {
+        if (result.segments_image[i] != 0 && look.frame.labels[i] != 0) {
+          ++on_label[result.segments_image[i]][look.frame.labels[i]];
+        }
+      }
+      for (const auto& [id, labels] : on_label) {
+        int total = 0, most = 0;
+        for (const auto& [label, n] : labels) total += n, most = std::max(most, n);
+        EXPECT_GE(most, 0.9 * total) << "segment " << id << (merge ? " (merge on)" : " (merge off)")
+                                     << " at base " << base.x_m << ", " << base.y_m;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cogrec::training
