@@ -96,7 +96,7 @@ Action AddTrainCommand(CLI::App* train) {
   train->footer(
       "Renders each object alone on the table from every distance x azimuth x light, runs the "
       "recognizer on each frame and fits each object's likelihood models (geometric Gaussians, "
-      "colour references, SIFT bank). Poses where the base would collide are skipped. The file "
+      "colour exemplar views, SIFT bank). Poses where the base would collide are skipped. The file "
       "is what `cogrec recognize --models` loads.");
   return [flags] { return RunTrain(*flags); };
 }

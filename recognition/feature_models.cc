@@ -19,7 +19,7 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr const char* kFormat = "cogrec_object_models";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: colour exemplar views (1: one set of references)
 constexpr int kHueIndex = 0;
 constexpr int kOrientationIndex = 3;
 
@@ -100,8 +100,8 @@ double GaussianModel::Likelihood(double x) const {
   return Floored(std::exp(-0.5 * z * z));
 }
 
-double ColourModel::Likelihood(const std::vector<ColourCluster>& measured) const {
-  if (references.empty() || measured.empty()) return 0.5;
+double ColourModel::ViewLikelihood(const std::vector<ColourCluster>& references,
+                                   const std::vector<ColourCluster>& measured) const {
   double weighted = 0.0, weights = 0.0;
   for (const ColourCluster& reference : references) {
     double best = 0.0;
@@ -112,7 +112,19 @@ double ColourModel::Likelihood(const std::vector<ColourCluster>& measured) const
     weighted += reference.pixel_fraction * best;
     weights += reference.pixel_fraction;
   }
-  return Floored(weights > 0.0 ? weighted / weights : 0.0);
+  return weights > 0.0 ? weighted / weights : 0.0;
+}
+
+double ColourModel::Likelihood(const std::vector<ColourCluster>& measured) const {
+  bool any = false;
+  double best = 0.0;
+  for (const std::vector<ColourCluster>& references : views) {
+    if (references.empty()) continue;
+    any = true;
+    best = std::max(best, ViewLikelihood(references, measured));
+  }
+  if (!any || measured.empty()) return 0.5;
+  return Floored(best);
 }
 
 std::vector<std::string> ObjectModelSet::names() const {
@@ -232,10 +244,14 @@ void WriteObjectModels(const ObjectModelSet& models, const std::string& path) {
       geometric[GeometricFeatures::kNames[k]] = {{"mean", o.geometric[k].mean},
                                                  {"sigma", o.geometric[k].sigma}};
     }
-    Json clusters = Json::array();
-    for (const ColourCluster& c : o.colour.references) {
-      const std::array<double, ColourCluster::kCount> values = c.AsArray();
-      clusters.push_back({{"values", values}, {"achromatic", c.achromatic}});
+    Json views = Json::array();
+    for (const std::vector<ColourCluster>& references : o.colour.views) {
+      Json clusters = Json::array();
+      for (const ColourCluster& c : references) {
+        const std::array<double, ColourCluster::kCount> values = c.AsArray();
+        clusters.push_back({{"values", values}, {"achromatic", c.achromatic}});
+      }
+      views.push_back(clusters);
     }
     Json descriptors = Json::array();
     for (Eigen::Index r = 0; r < o.sift.bank.rows(); ++r) {
@@ -244,7 +260,7 @@ void WriteObjectModels(const ObjectModelSet& models, const std::string& path) {
     }
     objects.push_back({{"name", o.name},
                        {"geometric", geometric},
-                       {"colour", {{"sigmas", o.colour.sigmas}, {"clusters", clusters}}},
+                       {"colour", {{"sigmas", o.colour.sigmas}, {"views", views}}},
                        {"sift",
                         {{"ratio", o.sift.ratio},
                          {"full_match_fraction", o.sift.full_match_fraction},
@@ -298,22 +314,29 @@ ObjectModelSet ReadObjectModels(const std::string& path) {
     }
 
     const Json& colour = j["colour"];
-    reader.Keys(colour, where + ".colour", {"sigmas", "clusters"});
+    reader.Keys(colour, where + ".colour", {"sigmas", "views"});
     const std::vector<double> sigmas =
         reader.Numbers(colour["sigmas"], where + ".colour.sigmas", ColourCluster::kCount);
     std::copy(sigmas.begin(), sigmas.end(), o.colour.sigmas.begin());
-    if (!colour["clusters"].is_array()) reader.Fail(where + ".colour.clusters", "must be a list");
-    for (std::size_t c = 0; c < colour["clusters"].size(); ++c) {
-      const std::string at = where + ".colour.clusters[" + std::to_string(c) + "]";
-      const Json& cluster = colour["clusters"][c];
-      reader.Keys(cluster, at, {"values", "achromatic"});
-      const std::vector<double> v =
-          reader.Numbers(cluster["values"], at + ".values", ColourCluster::kCount);
-      if (!cluster["achromatic"].is_boolean()) reader.Fail(at + ".achromatic", "must be a boolean");
-      ColourCluster& r = o.colour.references.emplace_back();
-      r.mean_hue_rad = v[0], r.mean_saturation = v[1], r.scale = v[2], r.orientation_rad = v[3];
-      r.photometric_ratio = v[4], r.pixel_fraction = v[5], r.scattering_index = v[6];
-      r.achromatic = cluster["achromatic"].get<bool>();
+    if (!colour["views"].is_array()) reader.Fail(where + ".colour.views", "must be a list");
+    for (std::size_t v = 0; v < colour["views"].size(); ++v) {
+      const std::string view_at = where + ".colour.views[" + std::to_string(v) + "]";
+      const Json& clusters = colour["views"][v];
+      if (!clusters.is_array()) reader.Fail(view_at, "must be a list of clusters");
+      std::vector<ColourCluster>& references = o.colour.views.emplace_back();
+      for (std::size_t c = 0; c < clusters.size(); ++c) {
+        const std::string at = view_at + "[" + std::to_string(c) + "]";
+        const Json& cluster = clusters[c];
+        reader.Keys(cluster, at, {"values", "achromatic"});
+        const std::vector<double> values =
+            reader.Numbers(cluster["values"], at + ".values", ColourCluster::kCount);
+        if (!cluster["achromatic"].is_boolean()) reader.Fail(at + ".achromatic", "must be a boolean");
+        ColourCluster& r = references.emplace_back();
+        r.mean_hue_rad = values[0], r.mean_saturation = values[1], r.scale = values[2];
+        r.orientation_rad = values[3], r.photometric_ratio = values[4];
+        r.pixel_fraction = values[5], r.scattering_index = values[6];
+        r.achromatic = cluster["achromatic"].get<bool>();
+      }
     }
 
     const Json& sift = j["sift"];

@@ -24,19 +24,25 @@ struct GaussianModel {
   double Likelihood(double x) const;
 };
 
-// Reference colour clusters of an object. The distance between a measured and a reference
-// cluster is d^2 = sum over the seven numbers of ((m - r) / sigma)^2, the hue difference wrapped
-// to [-pi, pi] and the orientation difference to [-pi/2, pi/2]; hue and orientation are left out
-// between two achromatic clusters, and an achromatic and a chromatic cluster never match. The
-// likelihood is the pixel-fraction-weighted mean over the references of exp(-0.5 d^2) to the
-// best-matching measured cluster, floored; 0.5 when either side has no clusters.
+// Reference colour clusters of an object, one set per exemplar view: an object whose sides
+// differ in colour, or whose colours read differently in dim light, needs more than one. The
+// distance between a measured and a reference cluster is d^2 = sum over the seven numbers of
+// ((m - r) / sigma)^2, the hue difference wrapped to [-pi, pi] and the orientation difference to
+// [-pi/2, pi/2]; hue and orientation are left out between two achromatic clusters, and an
+// achromatic and a chromatic cluster never match. An exemplar's likelihood is the
+// pixel-fraction-weighted mean over its references of exp(-0.5 d^2) to the best-matching measured
+// cluster; the model's is the best exemplar's, floored; 0.5 when there is no exemplar or nothing
+// was measured.
 struct ColourModel {
-  std::vector<ColourCluster> references;
+  std::vector<std::vector<ColourCluster>> views;
   // Order of ColourCluster::AsArray(): hue [rad], saturation, scale, orientation [rad],
   // photometric ratio, pixel fraction, scattering index.
   std::array<double, ColourCluster::kCount> sigmas = {0.3, 0.15, 0.01, 0.5, 0.3, 0.15, 0.2};
 
   double Likelihood(const std::vector<ColourCluster>& measured) const;
+  // One exemplar's likelihood, not floored.
+  double ViewLikelihood(const std::vector<ColourCluster>& references,
+                        const std::vector<ColourCluster>& measured) const;
 };
 
 // A bank of an object's SIFT descriptors, matched together with every other object's bank by

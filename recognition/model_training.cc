@@ -15,6 +15,14 @@ bool ModelTrainingParams::IsValid(std::string* error) const {
       return false;
     }
   }
+  if (max_colour_views < 1) {
+    *error = "max_colour_views: must be at least 1";
+    return false;
+  }
+  if (!(min_colour_view_gain > 0.0)) {
+    *error = "min_colour_view_gain: must be positive";
+    return false;
+  }
   if (max_sift_descriptors < 2) {
     *error = "max_sift_descriptors: must be at least 2";
     return false;
@@ -47,17 +55,32 @@ ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFea
     model.geometric[k] = {mean, std::max(std::sqrt(variance), params.min_geometric_sigma[k])};
   }
 
-  // Colour: the medoid view's clusters, scored by how well they explain the other views.
-  double best_score = -1.0;
-  for (const CandidateFeatures& candidate : samples) {
-    if (candidate.colour.empty()) continue;
-    ColourModel trial;
-    trial.references = candidate.colour;
-    double score = 0.0;
-    for (const CandidateFeatures& other : samples) score += trial.Likelihood(other.colour);
-    if (score > best_score) {
-      best_score = score;
-      model.colour.references = candidate.colour;
+  // Colour: exemplar views picked greedily, each time the view that most raises the sum over
+  // all training views of their best exemplar's likelihood (the first is the medoid), until
+  // max_colour_views or until no view raises it by min_colour_view_gain.
+  std::vector<double> covered(samples.size(), 0.0);
+  ColourModel scorer;
+  for (int picked = 0; picked < params.max_colour_views; ++picked) {
+    double best_gain = picked == 0 ? -1.0 : params.min_colour_view_gain;
+    const CandidateFeatures* best = nullptr;
+    for (const CandidateFeatures& candidate : samples) {
+      if (candidate.colour.empty()) continue;
+      double gain = 0.0;
+      for (std::size_t v = 0; v < samples.size(); ++v) {
+        if (samples[v].colour.empty()) continue;
+        gain += std::max(0.0, scorer.ViewLikelihood(candidate.colour, samples[v].colour) -
+                                  covered[v]);
+      }
+      if (gain > best_gain) {
+        best_gain = gain;
+        best = &candidate;
+      }
+    }
+    if (best == nullptr) break;
+    model.colour.views.push_back(best->colour);
+    for (std::size_t v = 0; v < samples.size(); ++v) {
+      if (samples[v].colour.empty()) continue;
+      covered[v] = std::max(covered[v], scorer.ViewLikelihood(best->colour, samples[v].colour));
     }
   }
 

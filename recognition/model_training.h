@@ -17,6 +17,11 @@ struct ModelTrainingParams {
   // 1 times the former floors gave 83, 84, 85, 82, 81 of 88 views at posterior >= 0.9.
   std::array<double, GeometricFeatures::kCount> min_geometric_sigma = {
       0.004, 0.00075, 0.025, 0.004, 0.004, 0.004, 0.004, 0.0001, 0.025};
+  // Colour exemplar views kept per object (see FitObjectModel), and what a further exemplar must
+  // add to the summed likelihood of the training views: half a view explained anew (set before
+  // any measurement, not tuned).
+  int max_colour_views = 4;
+  double min_colour_view_gain = 0.5;
   // Descriptors kept in an object's SIFT bank, taken evenly over the training views.
   int max_sift_descriptors = 400;
 
@@ -25,8 +30,9 @@ struct ModelTrainingParams {
 
 // Learns one object's likelihood models from the features measured on its training views
 // (`cogrec train` renders them): a Gaussian per geometric number (sample mean, sample sigma
-// floored), the colour clusters of the medoid view (the view whose clusters the other views match
-// best) as references, and a SIFT bank of descriptors taken evenly from every view. Deterministic.
+// floored), colour exemplars (the clusters of up to max_colour_views training views, chosen
+// greedily so that every training view is explained by one of them; the first is the medoid),
+// and a SIFT bank of descriptors taken evenly from every view. Deterministic.
 // Throws InputError when `samples` is empty or params are invalid.
 ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFeatures> samples,
                            const ModelTrainingParams& params = {});

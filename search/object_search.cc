@@ -134,7 +134,11 @@ LookSummary ObjectSearch::Update(const Action& action, const SceneObservation& o
     status_ = PlanStatus::kTargetConfirmed;
     message_ = "object " + std::to_string(observation.objects[summary.best_candidate].id) +
                " is the target with posterior " + std::to_string(summary.best_candidate_posterior);
-  } else if (remaining_mass_ < params_.stop.min_remaining_mass) {
+  } else if (remaining_mass_ + summary.best_candidate_posterior <
+             params_.stop.min_remaining_mass) {
+    // Exhausted only when the unseen cells and this look's best candidate together leave too
+    // little: a candidate not yet confirmed is where the target most probably is, and the next
+    // look goes to confirm it.
     status_ = PlanStatus::kMassExhausted;
     message_ = "probability that the target is still in the search space unseen: " +
                std::to_string(remaining_mass_);

@@ -27,7 +27,9 @@ struct UtilityParams {
 
 struct StopParams {
   double confirmation_threshold = 0.9;  // a candidate's target posterior that ends the search
-  double min_remaining_mass = 0.05;     // stop when P(target in Ω and not yet missed) falls below
+  // Stop when P(target in Ω and not yet missed) plus the best unconfirmed candidate's target
+  // posterior of the last look falls below this.
+  double min_remaining_mass = 0.05;
   int max_poses = 10;                   // looks before the budget is exhausted
 };
 

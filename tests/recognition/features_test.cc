@@ -345,7 +345,7 @@ TEST(FeatureModelsTest, GaussianLikelihood) {
 
 TEST(FeatureModelsTest, ColourLikelihoodMatchesBestClusterAndWrapsHue) {
   ColourCluster red{.mean_hue_rad = 0.05, .mean_saturation = 0.9, .pixel_fraction = 1.0};
-  const ColourModel model{.references = {red}};
+  const ColourModel model{.views = {{red}}};
   EXPECT_DOUBLE_EQ(model.Likelihood({red}), 1.0);
   // Hue 2 pi - 0.05 is 0.1 rad from 0.05: d^2 = (0.1 / 0.3)^2.
   ColourCluster wrapped = red;
@@ -451,8 +451,9 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
   ObjectModelSet models;
   ObjectModel& box = models.objects.emplace_back(ModelOf(
       "box", ComputeGeometricFeatures(CellsOf(BoxSurface(0.1, 0.06, 0.14, 0.3, {0, 0})), kCell)));
-  box.colour.references = ComputeColourFeatures(patch.rgb, patch.uv);
-  box.colour.references.back().achromatic = true;
+  box.colour.views.push_back(ComputeColourFeatures(patch.rgb, patch.uv));
+  box.colour.views.back().back().achromatic = true;
+  box.colour.views.push_back({box.colour.views.front().front()});
   box.colour.sigmas[2] = 0.02;
   box.sift.bank = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80)).descriptors;
   box.sift.ratio = 0.7;
@@ -470,10 +471,13 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
       EXPECT_EQ(a.geometric[k].sigma, b.geometric[k].sigma);
     }
     EXPECT_EQ(a.colour.sigmas, b.colour.sigmas);
-    ASSERT_EQ(a.colour.references.size(), b.colour.references.size());
-    for (std::size_t c = 0; c < a.colour.references.size(); ++c) {
-      EXPECT_EQ(a.colour.references[c].AsArray(), b.colour.references[c].AsArray());
-      EXPECT_EQ(a.colour.references[c].achromatic, b.colour.references[c].achromatic);
+    ASSERT_EQ(a.colour.views.size(), b.colour.views.size());
+    for (std::size_t v = 0; v < a.colour.views.size(); ++v) {
+      ASSERT_EQ(a.colour.views[v].size(), b.colour.views[v].size());
+      for (std::size_t c = 0; c < a.colour.views[v].size(); ++c) {
+        EXPECT_EQ(a.colour.views[v][c].AsArray(), b.colour.views[v][c].AsArray());
+        EXPECT_EQ(a.colour.views[v][c].achromatic, b.colour.views[v][c].achromatic);
+      }
     }
     EXPECT_EQ(a.sift.ratio, b.sift.ratio);
     EXPECT_EQ(a.sift.full_match_fraction, b.sift.full_match_fraction);

@@ -2,6 +2,8 @@
 // with them through equation (1).
 #include "recognition/model_training.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
@@ -45,14 +47,35 @@ TEST(ModelTraining, GaussiansAreTheSampleMeanAndSigma) {
   EXPECT_DOUBLE_EQ(model.geometric[3].sigma, ModelTrainingParams{}.min_geometric_sigma[3]);
 }
 
-TEST(ModelTraining, ColourReferencesAreTheMedoidViewsClusters) {
-  // Two views agree on hue 1.0, one outlier says 2.5: the references come from a hue-1.0 view.
+TEST(ModelTraining, FirstColourExemplarIsTheMedoidView) {
+  // Two views agree on hue 1.0, one outlier says 2.5: the first exemplar is a hue-1.0 view.
   const std::vector<CandidateFeatures> samples = {Sample(0.1, 0.06, 2.5, 1, 0.0f),
                                                   Sample(0.1, 0.06, 1.0, 1, 0.0f),
                                                   Sample(0.1, 0.06, 1.05, 1, 0.0f)};
-  const ObjectModel model = FitObjectModel("cup", samples);
-  ASSERT_EQ(model.colour.references.size(), 1u);
-  EXPECT_NEAR(model.colour.references[0].mean_hue_rad, 1.0, 0.06);
+  ModelTrainingParams one;
+  one.max_colour_views = 1;
+  const ObjectModel model = FitObjectModel("cup", samples, one);
+  ASSERT_EQ(model.colour.views.size(), 1u);
+  ASSERT_EQ(model.colour.views[0].size(), 1u);
+  EXPECT_NEAR(model.colour.views[0][0].mean_hue_rad, 1.0, 0.06);
+}
+
+TEST(ModelTraining, SidesOfDifferentColourGetAnExemplarEach) {
+  // Two sides: hue 1.0 (seen twice, once a little off) and hue 2.5 (seen twice). One exemplar a
+  // side; the near-duplicate view adds less than min_colour_view_gain and is not kept.
+  const std::vector<CandidateFeatures> samples = {
+      Sample(0.1, 0.06, 1.0, 1, 0.0f), Sample(0.1, 0.06, 1.02, 1, 0.0f),
+      Sample(0.1, 0.06, 2.5, 1, 0.0f), Sample(0.1, 0.06, 2.5, 1, 0.0f)};
+  const ObjectModel model = FitObjectModel("box", samples);
+  ASSERT_EQ(model.colour.views.size(), 2u);
+  std::vector<double> hues;
+  for (const auto& view : model.colour.views) hues.push_back(view.at(0).mean_hue_rad);
+  std::sort(hues.begin(), hues.end());
+  EXPECT_NEAR(hues[0], 1.0, 0.03);
+  EXPECT_NEAR(hues[1], 2.5, 1e-9);
+  // Each side is then explained by its own exemplar.
+  EXPECT_GT(model.colour.Likelihood(samples[0].colour), 0.99);
+  EXPECT_GT(model.colour.Likelihood(samples[2].colour), 0.99);
 }
 
 TEST(ModelTraining, SiftBankIsThinnedEvenlyOverTheViews) {

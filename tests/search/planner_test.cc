@@ -165,6 +165,32 @@ TEST(SearchLoopTest, EveryPlannerStopsWithAStatus) {
   }
 }
 
+// Too little unseen probability ends the search, unless the look holds a candidate not yet
+// confirmed: that is where the target most probably is.
+TEST(SearchLoopTest, AnUnconfirmedCandidateKeepsTheSearchGoing) {
+  const CameraModel camera;
+  SearchParams params;
+  params.stop.min_remaining_mass = 0.6;  // the first look leaves about 0.2 unseen
+  for (const double candidate : {0.0, 0.5}) {
+    SCOPED_TRACE("candidate posterior " + std::to_string(candidate));
+    ObjectSearch search(PaperRoom(), kTarget, camera, Provisional(), params, kCorner);
+    Action first;
+    SceneObservation look =
+        SynthesizeObservation(PaperRoom(), SlotBoxes(), camera, FirstLook(camera, &first));
+    ASSERT_FALSE(look.objects.empty());
+    look.objects.front().target_posterior = candidate;
+    search.Update(first, look);
+    // Too little unseen mass by itself; with the candidate's 0.5 enough.
+    ASSERT_LT(search.remaining_mass(), 0.6);
+    ASSERT_GE(search.remaining_mass() + 0.5, 0.6);
+    if (candidate > 0.0) {
+      EXPECT_EQ(search.status(), PlanStatus::kPoseFound) << search.message();
+    } else {
+      EXPECT_EQ(search.status(), PlanStatus::kMassExhausted) << search.message();
+    }
+  }
+}
+
 TEST(SearchLoopTest, RandomPlannerIsDeterministicForASeed) {
   SearchParams params;
   params.planner = "random";
