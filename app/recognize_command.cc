@@ -142,9 +142,12 @@ nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
   for (int k = 0; k < recognition::kLayerCount; ++k) {
     layers[std::string(recognition::ToString(static_cast<Layer>(k)))] = s.layer_fraction[k];
   }
+  nlohmann::json occlusion_confidence, environment_confidence;
   for (int f = 0; f < recognition::kFeatureCount; ++f) {
-    confidence[std::string(recognition::ToString(static_cast<Feature>(f)))] =
-        object.confidence[f];
+    const std::string name(recognition::ToString(static_cast<Feature>(f)));
+    confidence[name] = object.confidence[f];
+    occlusion_confidence[name] = object.occlusion_confidence[f];
+    environment_confidence[name] = object.environment_confidence[f];
   }
   nlohmann::json j = {
       {"id", object.id},
@@ -172,6 +175,13 @@ nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
         {"bottom_occluded", s.bottom_occluded},
         {"cells", cells}}},
       {"feature_confidence", confidence},
+      {"occlusion_confidence", occlusion_confidence},
+      {"environment_confidence", environment_confidence},
+      {"environment",
+       {{"distance_m", object.environment.distance_m},
+        {"depth_noise_m", object.environment.depth_noise_m},
+        {"mean_saturation", object.environment.mean_saturation},
+        {"colour_separation", object.environment.colour_separation}}},
       {"feature_likelihoods", nullptr},
       {"posteriors", nullptr},
       {"best_match", nullptr},
@@ -215,6 +225,9 @@ nlohmann::json RecognitionJson(const RecognizeFlags& flags, const Input& input,
                      {"fy", K.fy},       {"cx", K.cx},         {"cy", K.cy},
                      {"fitted", !input.intrinsics.has_value()}};
   j["illumination"] = observation.illumination;
+  j["light"] = {{"gain", result.environment.gain},
+                {"mean_level", result.environment.mean_level},
+                {"noise_pairs", result.environment.noise_pairs}};
   j["target"] = flags.target.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.target);
   j["models"] = flags.models.empty() ? nlohmann::json(nullptr) : nlohmann::json(flags.models);
   if (flags.models.empty()) j["note"] = kModelsNote;

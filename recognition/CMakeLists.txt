@@ -4,6 +4,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus search kdtr
              surface filters)
 
 add_library(cogrec_recognition
+  adaptive_confidence.cc
   baseline_pipeline.cc
   cloud_io.cc
   contexts.cc

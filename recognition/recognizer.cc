@@ -36,6 +36,10 @@ bool RecognizerParams::IsValid(std::string* error) const {
     if (error != nullptr) *error = "occlusion." + inner;
     return false;
   }
+  if (!adaptive.IsValid(&inner)) {
+    if (error != nullptr) *error = "adaptive." + inner;
+    return false;
+  }
   return true;
 }
 
@@ -63,6 +67,7 @@ Recognizer::Recognizer(const RecognizerParams& params, std::optional<ObjectModel
 }
 
 RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                     const FrameEnvironment& environment,
                                      const ContextSegments& cs, int s, AnalysisMs* ms) const {
   AnalysisMs local;
   if (ms == nullptr) ms = &local;
@@ -73,7 +78,8 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   object.occlusion = FindOcclusionBoundary(cloud, K, cs.context, cs.octree, segment, cs.segments,
                                            params_.occlusion);
   for (int f = 0; f < kFeatureCount; ++f) {
-    object.confidence[f] = FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
+    object.occlusion_confidence[f] =
+        FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
   }
   ms->occlusion += MsSince(start);
 
@@ -81,10 +87,17 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   object.features.geometric = ComputeGeometricFeatures(cs.octree, segment, cs.context);
   object.features.colour = ComputeColourFeatures(cloud, segment);
   object.features.sift = ComputeSiftFeatures(cloud, segment);
+  // The environment the features were measured in, and how far to trust them there.
+  object.environment = MeasureObjectEnvironment(cloud, segment, environment, params_.adaptive);
+  object.environment_confidence = EnvironmentConfidence(
+      environment, object.environment, cs.octree.params().cell_size_m, params_.adaptive);
+  for (int f = 0; f < kFeatureCount; ++f) {
+    object.confidence[f] = object.occlusion_confidence[f] * object.environment_confidence[f];
+  }
   ms->features += MsSince(start);
 
-  // Fusion (equation 1): each feature's likelihoods pulled toward 0.5 by how much occlusion
-  // affects it, equiprobable priors over the models.
+  // Fusion (equation 1): each feature's likelihoods pulled toward 0.5 by how much occlusion,
+  // light and range affect it, equiprobable priors over the models.
   start = Clock::now();
   if (models_) {
     const std::size_t n = models_->objects.size();
@@ -105,7 +118,7 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
 }
 
 void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                                       ContextSegments* cs,
+                                       const FrameEnvironment& environment, ContextSegments* cs,
                                        std::vector<RecognizedObject>* objects) const {
   std::set<std::pair<int, int>> rejected;  // by segment id, smaller first
   for (bool merged = true; merged;) {
@@ -141,7 +154,7 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         whole.id = std::min(segments[a].id, segments[b].id);
         joined.segments.push_back(whole);
         const RecognizedObject trial =
-            Analyse(cloud, K, joined, static_cast<int>(joined.segments.size()) - 1);
+            Analyse(cloud, K, environment, joined, static_cast<int>(joined.segments.size()) - 1);
         // The union must explain the pixels at least as well as the better part alone.
         const double stronger =
             std::max(occluded.posteriors[model], occluder.posteriors[model]);
@@ -161,7 +174,7 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         segments = std::move(joined.segments);
         objects->clear();
         for (std::size_t k = 0; k < segments.size(); ++k) {
-          objects->push_back(Analyse(cloud, K, *cs, static_cast<int>(k)));
+          objects->push_back(Analyse(cloud, K, environment, *cs, static_cast<int>(k)));
         }
         rejected.clear();
         merged = true;
@@ -197,14 +210,18 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
   // joined (their time counts as fusion).
   std::vector<std::vector<RecognizedObject>> analysed(result.front_end.size());
   AnalysisMs analysis_ms;
+  start = Clock::now();
+  result.environment = MeasureFrameEnvironment(cloud, params_.adaptive);
+  analysis_ms.features += MsSince(start);
   for (std::size_t c = 0; c < result.front_end.size(); ++c) {
     const ContextSegments& cs = result.front_end[c];
     for (std::size_t s = 0; s < cs.segments.size(); ++s) {
-      analysed[c].push_back(Analyse(cloud, K, cs, static_cast<int>(s), &analysis_ms));
+      analysed[c].push_back(
+          Analyse(cloud, K, result.environment, cs, static_cast<int>(s), &analysis_ms));
     }
     if (models_ && params_.merge_parts_of_one_object) {
       start = Clock::now();
-      MergePartsOfOneObject(cloud, K, &result.front_end[c], &analysed[c]);
+      MergePartsOfOneObject(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
       result.timings[kFusion].ms += MsSince(start);
     }
   }
@@ -227,7 +244,8 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
   RigidTransform X = RigidTransform::Identity();
   if (X_WC) X = *X_WC;
   else if (!result.front_end.empty()) X = LevelledCameraFrame(result.front_end[0].context);
-  result.observation = BuildSceneObservation(cloud, result.front_end, occlusion, X, K);
+  result.observation = BuildSceneObservation(cloud, result.front_end, occlusion, X, K,
+                                             result.environment.illumination);
   for (const RecognizedObject& object : result.objects) {
     if (object.best_model < 0) continue;
     ObservedObject& observed = result.observation.objects[object.id - 1];

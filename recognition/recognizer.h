@@ -9,6 +9,7 @@
 #include "core/camera_intrinsics.h"
 #include "core/pose.h"
 #include "core/scene_observation.h"
+#include "recognition/adaptive_confidence.h"
 #include "recognition/cloud_io.h"
 #include "recognition/feature_models.h"
 #include "recognition/front_end.h"
@@ -19,6 +20,7 @@ namespace cogrec::recognition {
 struct RecognizerParams {
   FrontEndParams front_end;
   OcclusionParams occlusion;
+  AdaptiveConfidenceParams adaptive;
   // With models: two segments of one context that border each other as occluder and occluded
   // (an OBC of one names the other), that best-match the same model, and whose union matches it
   // at least as well as the better part alone, are one object that the segmentation split by its
@@ -42,7 +44,12 @@ struct RecognizedObject {
   int context_index = 0;  // into RecognitionResult::front_end
   int segment_index = 0;  // into front_end[context_index].segments
   SegmentOcclusion occlusion;
-  // FeatureConfidence of each Feature (index = static_cast<int>(Feature)).
+  // Its distance, the depth noise there and its colour separation.
+  ObjectEnvironment environment;
+  // Per Feature (index = static_cast<int>(Feature)), each in [0, 1]: FeatureConfidence from
+  // occlusion, EnvironmentConfidence from light and range, and their product, which fusion uses.
+  std::array<double, kFeatureCount> occlusion_confidence{};
+  std::array<double, kFeatureCount> environment_confidence{};
   std::array<double, kFeatureCount> confidence{};
   // The nine geometric numbers, the colour clusters and the SIFT keypoints of its segment.
   CandidateFeatures features;
@@ -58,6 +65,8 @@ struct RecognitionResult {
   std::vector<ContextSegments> front_end;
   std::vector<RecognizedObject> objects;
   SceneObservation observation;
+  // The frame's light (its illumination also in observation.illumination).
+  FrameEnvironment environment;
   // True when X_WC was given; otherwise W is LevelledCameraFrame of the first context (or the
   // camera frame itself when no context was found).
   bool world_known = false;
@@ -95,10 +104,12 @@ class Recognizer {
     double occlusion = 0.0, features = 0.0, fusion = 0.0;
   };
   RecognizedObject Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                           const ContextSegments& cs, int s, AnalysisMs* ms = nullptr) const;
+                           const FrameEnvironment& environment, const ContextSegments& cs, int s,
+                           AnalysisMs* ms = nullptr) const;
   // RecognizerParams::merge_parts_of_one_object on one context's segments and their analyses.
   void MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                             ContextSegments* cs, std::vector<RecognizedObject>* objects) const;
+                             const FrameEnvironment& environment, ContextSegments* cs,
+                             std::vector<RecognizedObject>* objects) const;
 
   RecognizerParams params_;
   std::optional<ObjectModelSet> models_;

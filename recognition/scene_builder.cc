@@ -146,11 +146,11 @@ ContextObservation ObserveContext(const OrganizedCloud& cloud, const Context& co
 SceneObservation BuildSceneObservation(
     const OrganizedCloud& cloud, const std::vector<ContextSegments>& front_end,
     const std::vector<std::vector<SegmentOcclusion>>& occlusion, const RigidTransform& X_WC,
-    const CameraIntrinsics& intrinsics) {
+    const CameraIntrinsics& intrinsics, double illumination) {
   SceneObservation out;
   out.X_WC = X_WC;
   out.intrinsics = intrinsics;
-  out.illumination = MeasureIllumination(cloud);
+  out.illumination = std::clamp(illumination, 0.0, 1.0);
   int object_id = 0;
   for (std::size_t c = 0; c < front_end.size(); ++c) {
     const ContextSegments& context = front_end[c];
@@ -179,15 +179,6 @@ SceneObservation BuildSceneObservation(
     }
   }
   return out;
-}
-
-double MeasureIllumination(const OrganizedCloud& cloud) {
-  if (cloud.size() == 0) return 0.0;
-  double sum = 0.0;
-  for (int i = 0; i < cloud.size(); ++i) {
-    sum += 0.299 * cloud.rgb[3 * i] + 0.587 * cloud.rgb[3 * i + 1] + 0.114 * cloud.rgb[3 * i + 2];
-  }
-  return std::min(1.0, 2.0 * sum / cloud.size() / 255.0);
 }
 
 }  // namespace cogrec::recognition

@@ -45,13 +45,10 @@ ContextObservation ObserveContext(const OrganizedCloud& cloud, const Context& co
 // Contexts are numbered 1, 2, ... in front_end's order, objects 1, 2, ... over all contexts'
 // segments in order (the k of segments.png). occlusion[c][s] belongs to front_end[c].segments[s].
 // best_match, best_posterior and target_posterior are left empty / 0 (no object models yet).
+// illumination: the frame's, 0 dark .. 1 well lit (FrameEnvironment, adaptive_confidence.h).
 SceneObservation BuildSceneObservation(
     const OrganizedCloud& cloud, const std::vector<ContextSegments>& front_end,
     const std::vector<std::vector<SegmentOcclusion>>& occlusion, const RigidTransform& X_WC,
-    const CameraIntrinsics& intrinsics);
-
-// Mean luma of the image, 0..255 mapped to 0..1 and doubled (a mid-grey scene counts as well
-// lit), clamped to 1.
-double MeasureIllumination(const OrganizedCloud& cloud);
+    const CameraIntrinsics& intrinsics, double illumination);
 
 }  // namespace cogrec::recognition

@@ -12,3 +12,7 @@ cogrec_add_test(NAME model_training_test SOURCES model_training_test.cc LIBS cog
 cogrec_add_test(NAME recognizer_test SOURCES recognizer_test.cc LIBS cogrec_recognition cogrec_sim LABELS slow)
 cogrec_add_test(NAME contexts_test SOURCES contexts_test.cc LIBS cogrec_recognition cogrec_sim
   LABELS slow)
+cogrec_add_test(NAME adaptive_confidence_test SOURCES adaptive_confidence_test.cc
+  LIBS cogrec_recognition)
+cogrec_add_test(NAME adaptive_confidence_render_test SOURCES adaptive_confidence_render_test.cc
+  LIBS cogrec_recognition cogrec_sim cogrec_training LABELS slow)
