@@ -68,14 +68,16 @@ Recognizer::Recognizer(const RecognizerParams& params, std::optional<ObjectModel
 
 RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
                                      const FrameEnvironment& environment,
-                                     const ContextSegments& cs, int s, AnalysisMs* ms) const {
+                                     const ContextSegments& cs,
+                                     const std::vector<ObjectSegment>& segments, int s,
+                                     AnalysisMs* ms) const {
   AnalysisMs local;
   if (ms == nullptr) ms = &local;
   RecognizedObject object;
   object.segment_index = s;
-  const ObjectSegment& segment = cs.segments[s];
+  const ObjectSegment& segment = segments[s];
   auto start = Clock::now();
-  object.occlusion = FindOcclusionBoundary(cloud, K, cs.context, cs.octree, segment, cs.segments,
+  object.occlusion = FindOcclusionBoundary(cloud, K, cs.context, cs.octree, segment, segments,
                                            params_.occlusion);
   for (int f = 0; f < kFeatureCount; ++f) {
     object.occlusion_confidence[f] =
@@ -137,10 +139,10 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         const std::pair<int, int> pair = std::minmax(segments[a].id, segments[b].id);
         if (model < 0 || occluder.best_model != model || rejected.count(pair)) continue;
         // The union, as the segmentation would have made it, in the list in place of the parts.
-        ContextSegments joined{cs->context, cs->octree, {}};
+        std::vector<ObjectSegment> joined;
         ObjectSegment whole;
         for (std::size_t k = 0; k < segments.size(); ++k) {
-          if (k != a && k != b) joined.segments.push_back(segments[k]);
+          if (k != a && k != b) joined.push_back(segments[k]);
         }
         for (const ObjectSegment* part : {&segments[a], &segments[b]}) {
           whole.cells.insert(whole.cells.end(), part->cells.begin(), part->cells.end());
@@ -152,9 +154,9 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         std::sort(whole.cells.begin(), whole.cells.end());
         std::sort(whole.pixels.begin(), whole.pixels.end());
         whole.id = std::min(segments[a].id, segments[b].id);
-        joined.segments.push_back(whole);
+        joined.push_back(whole);
         const RecognizedObject trial =
-            Analyse(cloud, K, environment, joined, static_cast<int>(joined.segments.size()) - 1);
+            Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
         // The union must explain the pixels at least as well as the better part alone.
         const double stronger =
             std::max(occluded.posteriors[model], occluder.posteriors[model]);
@@ -164,17 +166,15 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         }
         // Accepted: renumber by decreasing point count, as the segmentation numbers them, and
         // analyse every segment of the context again (occluder ids changed).
-        std::stable_sort(joined.segments.begin(), joined.segments.end(),
+        std::stable_sort(joined.begin(), joined.end(),
                          [](const ObjectSegment& x, const ObjectSegment& y) {
                            return x.point_count > y.point_count;
                          });
-        for (std::size_t k = 0; k < joined.segments.size(); ++k) {
-          joined.segments[k].id = static_cast<int>(k) + 1;
-        }
-        segments = std::move(joined.segments);
+        for (std::size_t k = 0; k < joined.size(); ++k) joined[k].id = static_cast<int>(k) + 1;
+        segments = std::move(joined);
         objects->clear();
         for (std::size_t k = 0; k < segments.size(); ++k) {
-          objects->push_back(Analyse(cloud, K, environment, *cs, static_cast<int>(k)));
+          objects->push_back(Analyse(cloud, K, environment, *cs, segments, static_cast<int>(k)));
         }
         rejected.clear();
         merged = true;
@@ -217,7 +217,7 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
     const ContextSegments& cs = result.front_end[c];
     for (std::size_t s = 0; s < cs.segments.size(); ++s) {
       analysed[c].push_back(
-          Analyse(cloud, K, result.environment, cs, static_cast<int>(s), &analysis_ms));
+          Analyse(cloud, K, result.environment, cs, cs.segments, static_cast<int>(s), &analysis_ms));
     }
     if (models_ && params_.merge_parts_of_one_object) {
       start = Clock::now();

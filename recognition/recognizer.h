@@ -98,13 +98,15 @@ class Recognizer {
                               const std::optional<CameraIntrinsics>& intrinsics) const;
 
  private:
-  // Occlusion boundary cells, features and (with models) fusion of segments[s] of `cs`; the
+  // Occlusion boundary cells, features and (with models) fusion of segments[s], a segment list
+  // on the context and octree of `cs` (its own or one with some segments joined); the
   // time of each of the three is added to `ms` when given.
   struct AnalysisMs {
     double occlusion = 0.0, features = 0.0, fusion = 0.0;
   };
   RecognizedObject Analyse(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                           const FrameEnvironment& environment, const ContextSegments& cs, int s,
+                           const FrameEnvironment& environment, const ContextSegments& cs,
+                           const std::vector<ObjectSegment>& segments, int s,
                            AnalysisMs* ms = nullptr) const;
   // RecognizerParams::merge_parts_of_one_object on one context's segments and their analyses.
   void MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
