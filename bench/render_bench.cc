@@ -29,24 +29,25 @@ void BM_RenderKinectFrame(benchmark::State& state, GlContextKind context) {
   const BasePose2d base{start.start_x_m, start.start_y_m, start.start_yaw_rad};
   TestBench::Views views;
   TestBench::CaptureTimings timings, sum;
+  double rgb_view_ms = 0.0, depth_view_ms = 0.0, projector_view_ms = 0.0;
   std::uint64_t frame = 0;
   SimFrame out;
   for (auto _ : state) {
     bench->CaptureInto(base, start.start_pan_rad, start.start_tilt_rad, ++frame, &views, &out,
                        &timings);
     benchmark::DoNotOptimize(out.frame.depth_registered_m.data());
-    sum.rgb_view_ms += timings.rgb_view_ms;
-    sum.depth_view_ms += timings.depth_view_ms;
-    sum.projector_view_ms += timings.projector_view_ms;
+    rgb_view_ms += views.rgb_ms;
+    depth_view_ms += views.depth_ms;
+    projector_view_ms += views.projector_ms;
     sum.depth_sensor_ms += timings.depth_sensor_ms;
     sum.rgb_sensor_ms += timings.rgb_sensor_ms;
   }
   const double n = static_cast<double>(state.iterations());
   state.SetItemsProcessed(state.iterations());
-  state.counters["rgb_view_ms"] = sum.rgb_view_ms / n;
-  state.counters["depth_view_ms"] = sum.depth_view_ms / n;
-  state.counters["projector_view_ms"] = sum.projector_view_ms / n;
-  state.counters["gl_ms"] = (sum.rgb_view_ms + sum.depth_view_ms + sum.projector_view_ms) / n;
+  state.counters["rgb_view_ms"] = rgb_view_ms / n;
+  state.counters["depth_view_ms"] = depth_view_ms / n;
+  state.counters["projector_view_ms"] = projector_view_ms / n;
+  state.counters["gl_ms"] = (rgb_view_ms + depth_view_ms + projector_view_ms) / n;
   state.counters["depth_sensor_ms"] = sum.depth_sensor_ms / n;
   state.counters["rgb_sensor_ms"] = sum.rgb_sensor_ms / n;
   state.SetLabel(bench->renderer().context_description());

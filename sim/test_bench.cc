@@ -202,13 +202,7 @@ void TestBench::CaptureInto(const BasePose2d& base, double pan_rad, double tilt_
   const double rgb_sensor_ms = MsSince(start);
   depth_worker.join();
   if (depth_error) std::rethrow_exception(depth_error);
-  if (timings != nullptr) {
-    timings->rgb_view_ms = views->rgb_ms;
-    timings->depth_view_ms = views->depth_ms;
-    timings->projector_view_ms = views->projector_ms;
-    timings->depth_sensor_ms = depth_sensor_ms;
-    timings->rgb_sensor_ms = rgb_sensor_ms;
-  }
+  if (timings != nullptr) *timings = {depth_sensor_ms, rgb_sensor_ms};
 }
 
 SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_rad) {

@@ -70,11 +70,10 @@ class TestBench {
   void ApplySensor(const Views& views, const RigidTransform& X_WC, const RigidTransform& X_WD,
                    std::uint64_t noise_seed, SimFrame* out);
 
-  // Where a pipelined capture spent its time [ms]: the views on the GL thread, the depth stages
-  // (noise, shadows, quantisation, registration) on a worker while the RGB view is drawn, and
-  // the RGB stage after both.
+  // Where a pipelined capture's Kinect model spent its time [ms] (the views' times are in
+  // Views): the depth stages (noise, shadows, quantisation, registration) on a worker while the
+  // RGB view is drawn, and the RGB stage after it.
   struct CaptureTimings {
-    double rgb_view_ms = 0.0, depth_view_ms = 0.0, projector_view_ms = 0.0;
     double depth_sensor_ms = 0.0, rgb_sensor_ms = 0.0;
   };
   // The same frame as RenderViews followed by ApplySensor, bit for bit, with the depth stages

@@ -154,7 +154,7 @@ TEST(TestBenchTest, PipelinedCaptureEqualsTheStagesInTurn) {
   EXPECT_EQ(0, std::memcmp(in_turn.frame.depth_raw_m.data(), pipelined.frame.depth_raw_m.data(),
                            in_turn.frame.depth_raw_m.size() * sizeof(float)));
   EXPECT_GT(timings.depth_sensor_ms, 0.0);
-  EXPECT_GT(timings.rgb_view_ms, 0.0);
+  EXPECT_GT(pipelined_views.rgb_ms, 0.0);
 
   const KinectModel& kinect = bench.kinect();
   for (const int threads : {1, 3}) {
