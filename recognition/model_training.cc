@@ -59,7 +59,6 @@ ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFea
   // all training views of their best exemplar's likelihood (the first is the medoid), until
   // max_colour_views or until no view raises it by min_colour_view_gain.
   std::vector<double> covered(samples.size(), 0.0);
-  ColourModel scorer;
   for (int picked = 0; picked < params.max_colour_views; ++picked) {
     double best_gain = picked == 0 ? -1.0 : params.min_colour_view_gain;
     const CandidateFeatures* best = nullptr;
@@ -68,7 +67,7 @@ ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFea
       double gain = 0.0;
       for (std::size_t v = 0; v < samples.size(); ++v) {
         if (samples[v].colour.empty()) continue;
-        gain += std::max(0.0, scorer.ViewLikelihood(candidate.colour, samples[v].colour) -
+        gain += std::max(0.0, model.colour.ViewLikelihood(candidate.colour, samples[v].colour) -
                                   covered[v]);
       }
       if (gain > best_gain) {
@@ -80,7 +79,8 @@ ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFea
     model.colour.views.push_back(best->colour);
     for (std::size_t v = 0; v < samples.size(); ++v) {
       if (samples[v].colour.empty()) continue;
-      covered[v] = std::max(covered[v], scorer.ViewLikelihood(best->colour, samples[v].colour));
+      covered[v] =
+          std::max(covered[v], model.colour.ViewLikelihood(best->colour, samples[v].colour));
     }
   }
 
