@@ -166,11 +166,7 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         }
         // Accepted: renumber by decreasing point count, as the segmentation numbers them, and
         // analyse every segment of the context again (occluder ids changed).
-        std::stable_sort(joined.begin(), joined.end(),
-                         [](const ObjectSegment& x, const ObjectSegment& y) {
-                           return x.point_count > y.point_count;
-                         });
-        for (std::size_t k = 0; k < joined.size(); ++k) joined[k].id = static_cast<int>(k) + 1;
+        NumberByPointCount(&joined);
         segments = std::move(joined);
         objects->clear();
         for (std::size_t k = 0; k < segments.size(); ++k) {

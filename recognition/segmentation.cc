@@ -266,12 +266,16 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
     segment.centroid_C += octree.cell(c).point_count * octree.cell(c).mean_C.cast<double>();
   }
   for (ObjectSegment& segment : segments) segment.centroid_C /= segment.point_count;
-  std::stable_sort(segments.begin(), segments.end(),
+  NumberByPointCount(&segments);
+  return segments;
+}
+
+void NumberByPointCount(std::vector<ObjectSegment>* segments) {
+  std::stable_sort(segments->begin(), segments->end(),
                    [](const ObjectSegment& a, const ObjectSegment& b) {
                      return a.point_count > b.point_count;
                    });
-  for (std::size_t k = 0; k < segments.size(); ++k) segments[k].id = static_cast<int>(k) + 1;
-  return segments;
+  for (std::size_t k = 0; k < segments->size(); ++k) (*segments)[k].id = static_cast<int>(k) + 1;
 }
 
 }  // namespace cogrec::recognition

@@ -61,4 +61,8 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
                                          const CameraIntrinsics& intrinsics,
                                          const SegmentationParams& params = {});
 
+// Orders segments by decreasing point count (ties keep their order) and sets their ids to 1, 2,
+// ..., as SegmentOctree returns them.
+void NumberByPointCount(std::vector<ObjectSegment>* segments);
+
 }  // namespace cogrec::recognition
