@@ -343,13 +343,12 @@ void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,
   // Auto-exposure: scale the mean luminance to the target, limited by the sensor's gain.
   double gain = 1.0;
   if (!params_.ideal) {
-    // Four running sums, so that the additions do not wait on one another.
-    double sums[4] = {0.0, 0.0, 0.0, 0.0};
+    double luminance_sum = 0.0;
     for (std::size_t i = 0; i < pixels; ++i) {
       const float* p = radiance + 3 * i;
-      sums[i & 3] += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      luminance_sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
     }
-    const double mean = ((sums[0] + sums[1]) + (sums[2] + sums[3])) / static_cast<double>(pixels);
+    const double mean = luminance_sum / static_cast<double>(pixels);
     gain = std::clamp(params_.rgb_target_level / std::max(mean, 1e-6), 0.05,
                       params_.rgb_max_gain);
   }
