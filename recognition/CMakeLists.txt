@@ -5,6 +5,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus search kdtr
 
 add_library(cogrec_recognition
   adaptive_confidence.cc
+  sensor_model.cc
   baseline_pipeline.cc
   cloud_io.cc
   contexts.cc

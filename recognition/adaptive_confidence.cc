@@ -58,24 +58,7 @@ bool Fail(std::string* error, const std::string& message) {
 
 }  // namespace
 
-double SensorModelParams::AxialNoiseM(double z_m) const {
-  const double dz = z_m - axial_noise_c_m;
-  return axial_noise_a_m + axial_noise_b * dz * dz;
-}
-
-bool SensorModelParams::IsValid(std::string* error) const {
-  if (!(rgb_gamma >= 1.0 && rgb_gamma <= 4.0)) return Fail(error, "rgb_gamma: must be in [1, 4]");
-  if (!(rgb_shot_noise >= 0.0)) return Fail(error, "rgb_shot_noise: must be >= 0");
-  if (!(rgb_read_noise > 0.0)) return Fail(error, "rgb_read_noise: must be positive");
-  if (!(axial_noise_a_m > 0.0)) return Fail(error, "axial_noise_a_m: must be positive (m)");
-  if (!(axial_noise_b >= 0.0)) return Fail(error, "axial_noise_b: must be >= 0 (1/m)");
-  if (!(axial_noise_c_m >= 0.0)) return Fail(error, "axial_noise_c_m: must be >= 0 (m)");
-  return true;
-}
-
 bool AdaptiveConfidenceParams::IsValid(std::string* error) const {
-  std::string inner;
-  if (!sensor.IsValid(&inner)) return Fail(error, "sensor." + inner);
   if (!(reference_radiance > 0.0)) return Fail(error, "reference_radiance: must be positive");
   if (noise_row_stride < 1) return Fail(error, "noise_row_stride: must be at least 1 row");
   if (!(dark_illumination >= 0.0 && dark_illumination < full_illumination &&
@@ -97,13 +80,14 @@ bool AdaptiveConfidenceParams::IsValid(std::string* error) const {
 }
 
 FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
+                                         const SensorModelParams& sensor,
                                          const AdaptiveConfidenceParams& params) {
   std::string error;
+  if (!sensor.IsValid(&error)) throw InputError("SensorModelParams: " + error);
   if (!params.IsValid(&error)) throw InputError("AdaptiveConfidenceParams: " + error);
   FrameEnvironment out;
   const int n = cloud.size();
   if (n == 0 || cloud.rgb.size() != 3 * static_cast<std::size_t>(n)) return out;
-  const SensorModelParams& sensor = params.sensor;
   const std::array<double, 256> linear = DecodeTable(sensor.rgb_gamma);
 
   // Mean linear luma (Rec. 709 weights, as auto-exposure meters it).
@@ -167,11 +151,11 @@ FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
 ObjectEnvironment MeasureObjectEnvironment(const OrganizedCloud& cloud,
                                            const ObjectSegment& segment,
                                            const FrameEnvironment& frame,
+                                           const SensorModelParams& sensor,
                                            const AdaptiveConfidenceParams& params,
                                            const ColourFeatureParams& colour) {
   ObjectEnvironment out;
   if (segment.pixels.empty()) return out;
-  const SensorModelParams& sensor = params.sensor;
   std::vector<float> z;
   z.reserve(segment.pixels.size());
   for (int i : segment.pixels) {

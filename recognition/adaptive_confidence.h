@@ -7,6 +7,7 @@
 #include "recognition/colour_features.h"
 #include "recognition/occlusion_boundary.h"
 #include "recognition/segmentation.h"
+#include "recognition/sensor_model.h"
 
 namespace cogrec::recognition {
 
@@ -15,28 +16,12 @@ namespace cogrec::recognition {
 // feature's likelihood is moved toward 0.5 by its expected reliability, so that in dim light the
 // geometric features carry the decision and at long range the photometric ones do.
 
-// The Kinect v1 as the recognizer models it. RGB: the camera's auto-exposure scales the scene's
-// linear radiance by a gain g so that the mean lands near a target level; a pixel at linear level
-// m in [0, 1] then has noise sigma^2 = shot^2 m + (read g)^2 and is gamma-encoded to 8 bits.
-// Depth: axial noise sigma_z = a + b (z - c)^2 (Nguyen et al. 2012).
-struct SensorModelParams {
-  double rgb_gamma = 2.2;         // 8-bit code = 255 m^(1 / gamma)
-  double rgb_shot_noise = 0.012;  // linear units at level 1
-  double rgb_read_noise = 0.004;  // linear units at gain 1
-  double axial_noise_a_m = 0.0012;
-  double axial_noise_b = 0.0019;  // [1/m]
-  double axial_noise_c_m = 0.4;
-
-  // Axial depth noise sigma_z at range z [m].
-  double AxialNoiseM(double z_m) const;
-  bool IsValid(std::string* error) const;
-};
+// The sensor model (noise, quantisation) is recognition/sensor_model.h.
 
 struct AdaptiveConfidenceParams {
   // False: the environment is still measured and reported, but every feature keeps confidence 1
   // from it (occlusion alone scales the likelihoods, as before item 8).
   bool enabled = true;
-  SensorModelParams sensor;
   // Scene radiance (mean linear luma / estimated gain) that counts as illumination 1: the
   // worlds/homemate_room.yaml room seen across its first table at its file's lights. The
   // measurement is then about the factor on the world's lights (docs/recognition.md).
@@ -89,6 +74,7 @@ struct FrameEnvironment {
 // taken. Flat surfaces (table top, walls, floor) dominate a room image, so texture and edges stay
 // in the tails. Throws InputError when params are invalid.
 FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
+                                         const SensorModelParams& sensor = {},
                                          const AdaptiveConfidenceParams& params = {});
 
 // What the frame says about one object.
@@ -104,6 +90,7 @@ struct ObjectEnvironment {
 ObjectEnvironment MeasureObjectEnvironment(const OrganizedCloud& cloud,
                                            const ObjectSegment& segment,
                                            const FrameEnvironment& frame,
+                                           const SensorModelParams& sensor = {},
                                            const AdaptiveConfidenceParams& params = {},
                                            const ColourFeatureParams& colour = {});
 

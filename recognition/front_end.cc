@@ -13,6 +13,7 @@ bool FrontEndParams::IsValid(std::string* error) const {
   if (!contexts.IsValid(&inner)) return fail("contexts");
   if (!octree.IsValid(&inner)) return fail("octree");
   if (!segmentation.IsValid(&inner)) return fail("segmentation");
+  if (!sensor.IsValid(&inner)) return fail("sensor");
   return true;
 }
 
@@ -28,7 +29,7 @@ std::vector<ContextSegments> RunFrontEnd(const OrganizedCloud& cloud,
   const CameraIntrinsics K = intrinsics ? *intrinsics : FitIntrinsics(cloud);
   for (Context& context : contexts) {
     Octree octree(cloud, context, params.octree);
-    std::vector<ObjectSegment> segments = SegmentOctree(octree, cloud, K, params.segmentation);
+    std::vector<ObjectSegment> segments = SegmentOctree(octree, cloud, K, params.segmentation, params.sensor);
     out.push_back({std::move(context), std::move(octree), std::move(segments)});
   }
   return out;

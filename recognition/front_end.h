@@ -17,6 +17,8 @@ struct FrontEndParams {
   ContextParams contexts;
   OctreeParams octree;
   SegmentationParams segmentation;
+  // The depth sensor (its resolution bounds the crease test; adaptive confidence reads its noise).
+  SensorModelParams sensor;
 
   bool IsValid(std::string* error) const;
 };

@@ -1,6 +1,7 @@
 #include "recognition/fusion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 #include <utility>
 
@@ -55,6 +56,22 @@ double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i) {
     throw InputError("Posterior: prior must be in [0, 1], got " + std::to_string(prior_i));
   }
   return PosteriorUnchecked(i, likelihoods, prior_i);
+}
+
+double EvidenceLogRatio(int i, const FeatureLikelihoods& likelihoods) {
+  CheckLikelihoods(likelihoods);
+  if (i < 0 || i >= static_cast<int>(likelihoods.objects.size())) {
+    throw InputError("EvidenceLogRatio: object index " + std::to_string(i) + " out of range");
+  }
+  double sum = 0.0;
+  for (const std::vector<double>& row : likelihoods.per_feature) {
+    double rival = 0.0;
+    for (std::size_t j = 0; j < row.size(); ++j) {
+      if (static_cast<int>(j) != i) rival = std::max(rival, row[j]);
+    }
+    sum += std::log(row[i]) - std::log(rival);
+  }
+  return sum;
 }
 
 std::vector<double> Posteriors(const FeatureLikelihoods& likelihoods,

@@ -26,6 +26,12 @@ struct FeatureLikelihoods {
 // outside [0, 1], or prior_i is outside [0, 1].
 double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i);
 
+// The evidence of equation (1) for object i as a log ratio, log(pos / neg): the posterior is
+// 1 / (1 + exp(-(evidence + logit(prior_i)))), so that two candidates with the same prior compare
+// by their evidence even where both posteriors round to 1 in double. +inf when neg is 0 and pos
+// is not, -inf when pos is 0 (NaN when both are). Throws as Posterior does.
+double EvidenceLogRatio(int i, const FeatureLikelihoods& likelihoods);
+
 // Posterior(i, likelihoods, priors[i]) for every object. Throws as Posterior does, or when
 // priors.size() differs from the number of objects.
 std::vector<double> Posteriors(const FeatureLikelihoods& likelihoods,

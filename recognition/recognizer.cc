@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "core/input_error.h"
@@ -90,7 +92,8 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   object.features.colour = ComputeColourFeatures(cloud, segment);
   object.features.sift = ComputeSiftFeatures(cloud, segment);
   // The environment the features were measured in, and how far to trust them there.
-  object.environment = MeasureObjectEnvironment(cloud, segment, environment, params_.adaptive);
+  object.environment = MeasureObjectEnvironment(cloud, segment, environment,
+                                                params_.front_end.sensor, params_.adaptive);
   object.environment_confidence = EnvironmentConfidence(
       environment, object.environment, cs.octree.params().cell_size_m, params_.adaptive);
   for (int f = 0; f < kFeatureCount; ++f) {
@@ -140,27 +143,17 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         if (model < 0 || occluder.best_model != model || rejected.count(pair)) continue;
         // The union, as the segmentation would have made it, in the list in place of the parts.
         std::vector<ObjectSegment> joined;
-        ObjectSegment whole;
         for (std::size_t k = 0; k < segments.size(); ++k) {
           if (k != a && k != b) joined.push_back(segments[k]);
         }
-        for (const ObjectSegment* part : {&segments[a], &segments[b]}) {
-          whole.cells.insert(whole.cells.end(), part->cells.begin(), part->cells.end());
-          whole.pixels.insert(whole.pixels.end(), part->pixels.begin(), part->pixels.end());
-          whole.centroid_C += part->point_count * part->centroid_C;
-          whole.point_count += part->point_count;
-        }
-        whole.centroid_C /= std::max(whole.point_count, 1);
-        std::sort(whole.cells.begin(), whole.cells.end());
-        std::sort(whole.pixels.begin(), whole.pixels.end());
-        whole.id = std::min(segments[a].id, segments[b].id);
-        joined.push_back(whole);
+        joined.push_back(JoinSegments(segments[a], segments[b]));
         const RecognizedObject trial =
             Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
-        // The union must explain the pixels at least as well as the better part alone.
-        const double stronger =
-            std::max(occluded.posteriors[model], occluder.posteriors[model]);
-        if (trial.best_model != model || trial.posteriors[model] < stronger) {
+        // The union must explain the pixels at least as well as the better part alone: compared
+        // by the evidence, since posteriors near 1 round to 1 for parts and union alike.
+        const double stronger = std::max(EvidenceLogRatio(model, occluded.likelihoods),
+                                         EvidenceLogRatio(model, occluder.likelihoods));
+        if (trial.best_model != model || !(EvidenceLogRatio(model, trial.likelihoods) >= stronger)) {
           rejected.insert(pair);
           continue;
         }
@@ -180,6 +173,41 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
   }
 }
 
+RecognizedObject Recognizer::AnalyseJoined(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                           const RecognitionResult& result,
+                                           const std::vector<int>& ids) const {
+  if (ids.empty()) throw InputError("AnalyseJoined: no object ids given");
+  int context = -1;
+  std::set<int> parts;  // segment indices in the context
+  for (int id : ids) {
+    if (id < 1 || id > static_cast<int>(result.objects.size())) {
+      throw InputError("AnalyseJoined: object id " + std::to_string(id) + " is not in the result");
+    }
+    const RecognizedObject& object = result.objects[id - 1];
+    if (context >= 0 && object.context_index != context) {
+      throw InputError("AnalyseJoined: objects of different contexts cannot be one object");
+    }
+    context = object.context_index;
+    parts.insert(object.segment_index);
+  }
+  const ContextSegments& cs = result.front_end[context];
+  std::vector<ObjectSegment> segments;
+  std::optional<ObjectSegment> whole;
+  for (int s = 0; s < static_cast<int>(cs.segments.size()); ++s) {
+    if (!parts.count(s)) {
+      segments.push_back(cs.segments[s]);
+    } else {
+      whole = whole ? JoinSegments(*whole, cs.segments[s]) : cs.segments[s];
+    }
+  }
+  segments.push_back(*whole);
+  RecognizedObject object = Analyse(cloud, K, result.environment, cs, segments,
+                                    static_cast<int>(segments.size()) - 1);
+  object.id = *std::min_element(ids.begin(), ids.end());
+  object.context_index = context;
+  return object;
+}
+
 RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
                                         const std::optional<RigidTransform>& X_WC,
                                         const std::optional<CameraIntrinsics>& intrinsics) const {
@@ -197,7 +225,7 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
     result.timings[kOctree].ms += MsSince(start);
     start = Clock::now();
     std::vector<ObjectSegment> segments =
-        SegmentOctree(octree, cloud, K, params_.front_end.segmentation);
+        SegmentOctree(octree, cloud, K, params_.front_end.segmentation, params_.front_end.sensor);
     result.timings[kSegmentation].ms += MsSince(start);
     result.front_end.push_back({std::move(context), std::move(octree), std::move(segments)});
   }
@@ -207,7 +235,7 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& cloud,
   std::vector<std::vector<RecognizedObject>> analysed(result.front_end.size());
   AnalysisMs analysis_ms;
   start = Clock::now();
-  result.environment = MeasureFrameEnvironment(cloud, params_.adaptive);
+  result.environment = MeasureFrameEnvironment(cloud, params_.front_end.sensor, params_.adaptive);
   analysis_ms.features += MsSince(start);
   for (std::size_t c = 0; c < result.front_end.size(); ++c) {
     const ContextSegments& cs = result.front_end[c];

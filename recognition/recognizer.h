@@ -23,10 +23,10 @@ struct RecognizerParams {
   AdaptiveConfidenceParams adaptive;
   // With models: two segments of one context that border each other as occluder and occluded
   // (an OBC of one names the other), that best-match the same model, and whose union matches it
-  // at least as well as the better part alone, are one object that the segmentation split by its
-  // own shape (a bowl's near rim hides its inside) and become one segment. The union's
-  // occlusion, features and posteriors are computed anew; two touching objects, even two of a
-  // kind, do not pass, since their union measures like neither.
+  // at least as well as the better part alone (by the evidence of equation (1)), are one object
+  // that the segmentation split by its own shape (a bowl's near rim hides its inside) and become
+  // one segment. The union's occlusion, features and posteriors are computed anew; two touching
+  // objects, even two of a kind, do not pass, since their union measures like neither.
   bool merge_parts_of_one_object = true;
 
   // False, with a message naming the field and the rule, when a value is out of range.
@@ -96,6 +96,15 @@ class Recognizer {
   RecognitionResult Recognize(const OrganizedCloud& cloud,
                               const std::optional<RigidTransform>& X_WC,
                               const std::optional<CameraIntrinsics>& intrinsics) const;
+
+  // The objects `ids` of `result` (from Recognize on `cloud` with intrinsics K), all of one
+  // context, joined into one and analysed beside the context's other segments as Recognize
+  // analyses each: for training on an object alone that the segmentation split, where the
+  // pixels' labels say which segments are its parts. segment_index is that of the first part.
+  // Throws InputError when ids is empty, names no object of result or spans contexts.
+  RecognizedObject AnalyseJoined(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                 const RecognitionResult& result,
+                                 const std::vector<int>& ids) const;
 
  private:
   // Occlusion boundary cells, features and (with models) fusion of segments[s], a segment list

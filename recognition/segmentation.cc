@@ -122,20 +122,27 @@ bool SegmentationParams::IsValid(std::string* error) const {
 
 std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCloud& cloud,
                                          const CameraIntrinsics& intrinsics,
-                                         const SegmentationParams& params) {
+                                         const SegmentationParams& params,
+                                         const SensorModelParams& sensor) {
   std::string error;
   if (!params.IsValid(&error)) throw InputError("SegmentationParams: " + error);
+  if (!sensor.IsValid(&error)) throw InputError("SensorModelParams: " + error);
   const int n = octree.cell_count();
   const double cos_concave = std::cos(params.max_concave_angle_rad);
   const double cos_convex = std::cos(params.max_convex_angle_rad);
   const double sin_step = std::sin(params.min_step_to_ray_angle_rad);
 
   // Crease cells grown by their neighbours: a band at least three cells wide, which a region
-  // growing over 26 neighbours cannot cross diagonally.
+  // growing over 26 neighbours cannot cross diagonally. Only where a depth step is finer than
+  // the rise looked for: z^2 / (subpixels f b) <= rise, i.e. z <= sqrt(rise subpixels f b).
   std::vector<char> in_crease(n, 0);
   if (params.min_crease_rise_rad > 0.0) {
     const float sin_rise = static_cast<float>(std::sin(params.min_crease_rise_rad));
+    const double rise_m = 2.0 * octree.params().cell_size_m * sin_rise;
+    const float max_range_m = static_cast<float>(
+        std::sqrt(rise_m / sensor.DepthStepM(1.0)));
     for (int c = 0; c < n; ++c) {
+      if (octree.cell(c).mean_C.z() > max_range_m) continue;
       if (MeanRise(octree, c) <= sin_rise) continue;
       in_crease[c] = 1;
       octree.ForEachNeighbour(c, [&](int m) { in_crease[m] = 1; });
@@ -268,6 +275,21 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   for (ObjectSegment& segment : segments) segment.centroid_C /= segment.point_count;
   NumberByPointCount(&segments);
   return segments;
+}
+
+ObjectSegment JoinSegments(const ObjectSegment& a, const ObjectSegment& b) {
+  ObjectSegment whole;
+  for (const ObjectSegment* part : {&a, &b}) {
+    whole.cells.insert(whole.cells.end(), part->cells.begin(), part->cells.end());
+    whole.pixels.insert(whole.pixels.end(), part->pixels.begin(), part->pixels.end());
+    whole.centroid_C += part->point_count * part->centroid_C;
+    whole.point_count += part->point_count;
+  }
+  whole.centroid_C /= std::max(whole.point_count, 1);
+  std::sort(whole.cells.begin(), whole.cells.end());
+  std::sort(whole.pixels.begin(), whole.pixels.end());
+  whole.id = std::min(a.id, b.id);
+  return whole;
 }
 
 void NumberByPointCount(std::vector<ObjectSegment>* segments) {

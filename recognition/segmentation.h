@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "recognition/octree.h"
+#include "recognition/sensor_model.h"
 
 namespace cogrec::recognition {
 
@@ -20,10 +21,12 @@ struct SegmentationParams {
   // more than this on average lies in a concave crease, where one object stands on or against
   // another; it and its neighbours join no segment directly but by the small-piece merge below.
   // Catches creases that depth smoothing has rounded below max_concave_angle_rad per cell pair
-  // [rad]; 0 = off. Off by default: at 15 deg it finds 33 of the 35 mOSD objects (29 without),
-  // but it also changes the rendered case study's first look so that the search needs 4 poses
-  // instead of 2 (docs/recognition.md).
-  double min_crease_rise_rad = 0.0;
+  // [rad]; 0 = off. The test reads a rise of 2 cells x sin(min_crease_rise_rad) (2.6 mm at 15 deg
+  // and 5 mm cells), so it is applied only to cells whose depth the sensor resolves that finely:
+  // where one depth quantisation step (SensorModelParams::DepthStepM) is larger, the steps of
+  // quantised depth on a flat face rise like a crease (the Kinect v1 resolves 2.6 mm up to
+  // 0.95 m). 15 deg finds 33 of the 35 mOSD objects (29 without; docs/recognition.md).
+  double min_crease_rise_rad = 15.0 * 3.14159265358979 / 180.0;
   // Convex folds sharper than this are a boundary too; a box's own edges fold by 90 degrees [rad].
   double max_convex_angle_rad = 150.0 * 3.14159265358979 / 180.0;
   // A step between neighbouring cells that runs closer to the line of sight than this angle is a
@@ -55,11 +58,17 @@ struct ObjectSegment {
   Eigen::Vector3d centroid_C = Eigen::Vector3d::Zero();
 };
 
-// cloud and intrinsics: the frame the octree was built from, for the occlusion test. Throws
-// InputError when params are invalid; an empty result means nothing stands on the context.
+// cloud and intrinsics: the frame the octree was built from, for the occlusion test; sensor: its
+// depth resolution, for the crease test. Throws InputError when params are invalid; an empty
+// result means nothing stands on the context.
 std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCloud& cloud,
                                          const CameraIntrinsics& intrinsics,
-                                         const SegmentationParams& params = {});
+                                         const SegmentationParams& params = {},
+                                         const SensorModelParams& sensor = {});
+
+// The union of two segments of one octree: their cells and pixels (sorted), points and point-
+// weighted centroid; its id is the smaller of theirs.
+ObjectSegment JoinSegments(const ObjectSegment& a, const ObjectSegment& b);
 
 // Orders segments by decreasing point count (ties keep their order) and sets their ids to 1, 2,
 // ..., as SegmentOctree returns them.

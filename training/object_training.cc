@@ -80,11 +80,14 @@ using LookCallback =
 // Renders `object` at every distance and azimuth (offset by `azimuth_offset` steps) under one
 // light scale, recognises each look and hands it to `on_look`; colliding poses are handed on
 // without rendering.
+// With `whole_objects`, the object's parts are joined by their labels (WholeSoloObject), as
+// training learns them; without, the object is the one segment covering most of it, as the
+// recognizer sees it.
 void RenderLooks(const sim::WorldConfig& base_world, const std::string& object,
                  double light_scale, const std::vector<double>& distances_m, int azimuths,
                  double azimuth_offset, unsigned seed, sim::GlContextKind context,
                  const recognition::Recognizer& recognizer, const sim::Catalogue& catalogue,
-                 const LookCallback& on_look) {
+                 bool whole_objects, const LookCallback& on_look) {
   sim::TestBenchOptions options;
   options.context = context;
   options.seed = seed;
@@ -127,6 +130,14 @@ void RenderLooks(const sim::WorldConfig& base_world, const std::string& object,
       const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
       const RecognitionResult result =
           recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);
+      if (whole_objects) {
+        const std::optional<RecognizedObject> whole =
+            WholeSoloObject(recognizer, cloud, frame.frame.rgb_intrinsics, result, frame.labels,
+                            &view.object_pixels, &view.overlap_pixels);
+        view.segmented = whole.has_value();
+        on_look(view, whole ? &*whole : nullptr);
+        continue;
+      }
       const RecognizedObject* matched =
           MatchSoloObject(result, frame.labels, &view.object_pixels, &view.overlap_pixels);
       view.segmented = matched != nullptr;
@@ -194,7 +205,7 @@ recognition::ObjectModelSet TrainObjectModels(const sim::WorldConfig& base_world
     std::vector<recognition::CandidateFeatures> samples;
     for (double light : params.light_scales) {
       RenderLooks(base_world, object, light, params.distances_m, params.azimuths, 0.0,
-                  params.seed, params.context, recognizer, catalogue,
+                  params.seed, params.context, recognizer, catalogue, /*whole_objects=*/true,
                   [&](const TrainingView& view, const RecognizedObject* matched) {
                     out.views.push_back(view);
                     if (matched) samples.push_back(matched->features);
@@ -290,6 +301,7 @@ EvaluationReport EvaluateRecognition(const sim::WorldConfig& base_world,
     for (double light : params.light_scales) {
       RenderLooks(base_world, object, light, params.distances_m, params.azimuths,
                   params.azimuth_offset_steps, params.seed, params.context, recognizer, catalogue,
+                  /*whole_objects=*/false,
                   [&](const TrainingView& view, const RecognizedObject* matched) {
                     EvaluatedView scored;
                     scored.view = view;

@@ -43,7 +43,7 @@ struct TrainingView {
   // A recognized segment overlaps the object's ground-truth pixels.
   bool segmented = false;
   int object_pixels = 0;   // ground-truth pixels of the object in the RGB image
-  int overlap_pixels = 0;  // of those, inside the chosen segment
+  int overlap_pixels = 0;  // of those, inside the chosen segment (its parts, when training joins them)
 };
 
 struct TrainingReport {

@@ -46,4 +46,30 @@ const recognition::RecognizedObject* MatchSoloObject(const recognition::Recognit
   return &result.objects[best - 1];
 }
 
+std::optional<recognition::RecognizedObject> WholeSoloObject(
+    const recognition::Recognizer& recognizer, const recognition::OrganizedCloud& cloud,
+    const CameraIntrinsics& K, const recognition::RecognitionResult& result,
+    const std::vector<std::uint16_t>& labels, int* object_pixels, int* overlap_pixels) {
+  const recognition::RecognizedObject* best = MatchSoloObject(result, labels, object_pixels);
+  if (best == nullptr) return std::nullopt;
+  std::vector<int> on(result.objects.size() + 1, 0), all(result.objects.size() + 1, 0);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    ++all[result.segments_image[i]];
+    if (labels[i] == 1) ++on[result.segments_image[i]];
+  }
+  std::vector<int> parts;
+  int overlap = 0;
+  for (const recognition::RecognizedObject& object : result.objects) {
+    const bool mostly_on = 2 * on[object.id] > all[object.id];
+    if (object.id == best->id ||
+        (object.context_index == best->context_index && mostly_on)) {
+      parts.push_back(object.id);
+      overlap += on[object.id];
+    }
+  }
+  if (overlap_pixels != nullptr) *overlap_pixels = overlap;
+  if (parts.size() == 1) return *best;
+  return recognizer.AnalyseJoined(cloud, K, result, parts);
+}
+
 }  // namespace cogrec::training

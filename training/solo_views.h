@@ -24,4 +24,15 @@ const recognition::RecognizedObject* MatchSoloObject(const recognition::Recognit
                                                      int* object_pixels = nullptr,
                                                      int* overlap_pixels = nullptr);
 
+// The solo object as training learns it: the segments of that best segment's context that lie
+// mostly on label 1 (more than half their pixels), joined by recognizer.AnalyseJoined when the
+// segmentation split the object by its own shape (a bowl's rim and inside), so that models learn
+// whole objects; std::nullopt when no segment touches the label. `result`: recognizer.Recognize
+// on `cloud` with intrinsics K. `overlap_pixels` receives the parts' share of the label.
+std::optional<recognition::RecognizedObject> WholeSoloObject(
+    const recognition::Recognizer& recognizer, const recognition::OrganizedCloud& cloud,
+    const CameraIntrinsics& K, const recognition::RecognitionResult& result,
+    const std::vector<std::uint16_t>& labels, int* object_pixels = nullptr,
+    int* overlap_pixels = nullptr);
+
 }  // namespace cogrec::training

@@ -80,6 +80,14 @@ TEST(AdaptiveConfidenceTest, AxialNoiseIsNguyensModel) {
   EXPECT_NEAR(sensor.AxialNoiseM(2.4), 0.0012 + 0.0019 * 4.0, 1e-12);
 }
 
+TEST(AdaptiveConfidenceTest, DepthStepIsOneDisparitySubpixel) {
+  const SensorModelParams sensor;
+  // z = f b / d: one 1/8 px step of disparity at 1 m and 2 m.
+  const double fb = 580.0 * 0.075;
+  EXPECT_NEAR(sensor.DepthStepM(1.0), 1.0 - fb / (fb / 1.0 + 0.125), 2e-5);
+  EXPECT_NEAR(sensor.DepthStepM(2.0), 2.0 - fb / (fb / 2.0 + 0.125), 2e-4);
+}
+
 TEST(AdaptiveConfidenceTest, GeometricConfidenceFallsWithRange) {
   const AdaptiveConfidenceParams params;
   FrameEnvironment frame;
@@ -87,7 +95,7 @@ TEST(AdaptiveConfidenceTest, GeometricConfidenceFallsWithRange) {
   for (double z : {1.5, 2.0, 2.5, 3.0, 4.0}) {
     ObjectEnvironment object;
     object.distance_m = z;
-    object.depth_noise_m = params.sensor.AxialNoiseM(z);
+    object.depth_noise_m = SensorModelParams().AxialNoiseM(z);
     const auto c = EnvironmentConfidence(frame, object, 0.005, params);
     EXPECT_LT(c[static_cast<int>(Feature::kHeight)], previous) << z << " m";
     previous = c[static_cast<int>(Feature::kHeight)];
@@ -100,7 +108,7 @@ TEST(AdaptiveConfidenceTest, GeometricConfidenceFallsWithRange) {
   // At table range (sigma_z about 2 mm, under half a 5 mm cell) geometry keeps its weight.
   ObjectEnvironment near;
   for (double z : {0.6, 0.9, 1.1}) {
-    near.depth_noise_m = params.sensor.AxialNoiseM(z);
+    near.depth_noise_m = SensorModelParams().AxialNoiseM(z);
     EXPECT_EQ(EnvironmentConfidence(frame, near, 0.005, params)[0], 1.0) << z << " m";
   }
   // Half confidence where sigma_z exceeds the free zone by geometric_half_noise_cells cells.
@@ -112,7 +120,7 @@ TEST(AdaptiveConfidenceTest, GeometricConfidenceFallsWithRange) {
 TEST(AdaptiveConfidenceTest, PhotometricConfidenceFallsInTheDarkAndWithColourSeparation) {
   const AdaptiveConfidenceParams params;
   ObjectEnvironment object;
-  object.depth_noise_m = params.sensor.AxialNoiseM(1.0);
+  object.depth_noise_m = SensorModelParams().AxialNoiseM(1.0);
   FrameEnvironment lit, dark;
   lit.illumination = 1.0;
   dark.illumination = 0.5 * (params.dark_illumination + params.full_illumination);
@@ -173,17 +181,18 @@ TEST(AdaptiveConfidenceTest, RejectsBadParams) {
   params.full_illumination = params.dark_illumination;
   EXPECT_FALSE(params.IsValid(&error));
   EXPECT_NE(error.find("full_illumination"), std::string::npos) << error;
-  params = {};
-  params.sensor.rgb_read_noise = 0.0;
-  EXPECT_FALSE(params.IsValid(&error));
-  EXPECT_NE(error.find("sensor.rgb_read_noise"), std::string::npos) << error;
+  SensorModelParams sensor;
+  sensor.rgb_read_noise = 0.0;
+  EXPECT_FALSE(sensor.IsValid(&error));
+  EXPECT_NE(error.find("rgb_read_noise"), std::string::npos) << error;
+  EXPECT_THROW(MeasureFrameEnvironment(OrganizedCloud{}, sensor), InputError);
   params = {};
   params.geometric_half_noise_cells = -1.0;
   EXPECT_FALSE(params.IsValid(&error));
   EXPECT_NE(error.find("geometric_half_noise_cells"), std::string::npos) << error;
   params = {};
   params.reference_radiance = 0.0;
-  EXPECT_THROW(MeasureFrameEnvironment(OrganizedCloud{}, params), InputError);
+  EXPECT_THROW(MeasureFrameEnvironment(OrganizedCloud{}, {}, params), InputError);
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 #include "recognition/fusion.h"
 
+#include <cmath>
+#include <limits>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
@@ -31,6 +35,22 @@ TEST(FusionTest, EquationOneOnHandComputedNumbers) {
   const std::vector<double> all = Posteriors(l, {prior, prior, prior});
   ASSERT_EQ(all.size(), 3u);
   EXPECT_NEAR(all[1], 3.0 / 11.0, 1e-12);
+}
+
+TEST(FusionTest, EvidenceLogRatioGivesThePosteriorWithAnyPrior) {
+  const FeatureLikelihoods l = ThreeObjectsTwoFeatures();
+  // A: log(0.48 / 0.36); with the prior's logit the posterior 0.4 again.
+  EXPECT_NEAR(EvidenceLogRatio(0, l), std::log(0.48 / 0.36), 1e-12);
+  const double logit = std::log((1.0 / 3.0) / (2.0 / 3.0));
+  EXPECT_NEAR(1.0 / (1.0 + std::exp(-(EvidenceLogRatio(0, l) + logit))), 0.4, 1e-12);
+  // Where both posteriors round to 1, the evidence still tells them apart.
+  const FeatureLikelihoods sure{{"A", "B"}, std::vector<std::vector<double>>(40, {0.9, 1e-4})};
+  const FeatureLikelihoods surer{{"A", "B"}, std::vector<std::vector<double>>(41, {0.9, 1e-4})};
+  EXPECT_EQ(Posterior(0, sure, 0.5), Posterior(0, surer, 0.5));
+  EXPECT_GT(EvidenceLogRatio(0, surer), EvidenceLogRatio(0, sure));
+  EXPECT_EQ(EvidenceLogRatio(0, FeatureLikelihoods{{"A", "B"}, {{0.0, 0.7}}}),
+            -std::numeric_limits<double>::infinity());
+  EXPECT_THROW(EvidenceLogRatio(2, FeatureLikelihoods{{"A", "B"}, {{0.5, 0.5}}}), InputError);
 }
 
 TEST(FusionTest, ZeroLikelihoodAndEqualEvidence) {

@@ -105,15 +105,14 @@ TEST(Mosd, TablePlaneIsFoundInEveryScene) {
   }
 }
 
-// Segmentation as shipped (the crease test off), and with the concave-crease test at 15 degrees,
-// which separates stacked flush boxes here but is off by default because it changes the rendered
-// case study's first look (docs/recognition.md).
+// Segmentation as shipped (the concave-crease test at 15 degrees) and with the crease test off,
+// which merges stacked flush boxes here (docs/recognition.md).
 class MosdSegmentation : public ::testing::TestWithParam<double> {};
 
 TEST_P(MosdSegmentation, RecallBeatsTheClassicPipeline) {
   SKIP_WITHOUT_MOSD();
   FrontEndParams params;
-  params.segmentation.min_crease_rise_rad = GetParam();
+  if (GetParam() >= 0.0) params.segmentation.min_crease_rise_rad = GetParam();
   using Clock = std::chrono::steady_clock;
   Score ours_total, baseline_total;
   double ours_s = 0.0, baseline_s = 0.0;
@@ -157,21 +156,21 @@ TEST_P(MosdSegmentation, RecallBeatsTheClassicPipeline) {
   ::testing::Test::RecordProperty("classic_found", baseline_total.found);
   EXPECT_EQ(ours_total.objects, 35);
   if (GetParam() == 0.0) {
-    // The floor reached as shipped (29 of 35), kept so that it cannot slip back.
+    // Without the crease test 29 of 35 are found, kept so that it cannot slip back.
     EXPECT_GE(ours_total.found, 29);
   } else {
-    // The goal: recall >= 0.9 (32 of 35; 33 are found).
+    // The goal, as shipped: recall >= 0.9 (32 of 35; 33 are found).
     EXPECT_GE(recall, 0.9);
   }
   EXPECT_GE(ours_total.found, baseline_total.found + 3);
   EXPECT_LE(extra_per_scene, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(CreaseOffAndOn, MosdSegmentation,
-                         ::testing::Values(0.0, 15.0 * M_PI / 180.0),
+// -1: the shipped default (the crease test at 15 degrees); 0: the crease test off.
+INSTANTIATE_TEST_SUITE_P(AsShippedAndCreaseOff, MosdSegmentation, ::testing::Values(-1.0, 0.0),
                          [](const ::testing::TestParamInfo<double>& info) {
                            return info.param == 0.0 ? std::string("crease_off")
-                                                    : std::string("crease_15deg");
+                                                    : std::string("as_shipped");
                          });
 
 }  // namespace

@@ -41,9 +41,11 @@ void ExpectTwoTouchingBoxes(bool with_pose) {
   };
   const testing::SyntheticScene scene = testing::RayCast(
       boxes, Eigen::Vector3d(0.3, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05), 0.5, 0);
-  // With the concave-crease test on (it is off by default).
+  // The concave-crease test at its default 15 deg, on depth that is exact (ray cast) and so
+  // resolves the crease at any range: a sensor with no depth quantisation to speak of.
   FrontEndParams params = testing::TableAtZeroFrontEnd();
-  params.segmentation.min_crease_rise_rad = 15.0 * M_PI / 180.0;
+  ASSERT_NEAR(params.segmentation.min_crease_rise_rad, 15.0 * M_PI / 180.0, 1e-12);
+  params.sensor.disparity_subpixels = 1e6;
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, with_pose ? std::optional(scene.X_WC) : std::nullopt,
                   CameraIntrinsics{}, params);

@@ -132,11 +132,11 @@ TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
 }
 
 // The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 58 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
-// one object joined, colour exemplars; 23 of 66 at first): all views for blue_box, cereal_box_b,
-// orange_jar, purple_prism, red_can, white_bowl and yellow_cup; 5/6 green_bottle and
-// tall_bottle_a; 4/6 tall_bottle_b; 2/6 cereal_box_a (its top width and circle surface vary with
-// the side seen). Enable it once the models or the fusion reach it.
+// 61 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
+// one object joined, colour exemplars, training on whole objects; 23 of 66 at first): all views
+// for blue_box, cereal_box_b, orange_jar, purple_prism, red_can, tall_bottle_b, white_bowl and
+// yellow_cup; 5/6 green_bottle and tall_bottle_a; 3/6 cereal_box_a (its top width and circle
+// surface vary with the side seen). Enable it once the models or the fusion reach it.
 TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();
