@@ -13,7 +13,8 @@ target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recogniti
 target_link_libraries(cogrec PRIVATE cogrec_errand)
 
 # The object models `cogrec run` uses by default: trained on the test bench by `cogrec train`
-# (about 20 s on two cores), again whenever the binary, the catalogue or the training world change.
+# (3 distances x 16 azimuths x 2 lights, about 20 s on two cores), again whenever the binary, the
+# catalogue or the training world change.
 set(COGREC_OBJECT_MODELS ${CMAKE_BINARY_DIR}/models/object_models.json)
 add_custom_command(OUTPUT ${COGREC_OBJECT_MODELS}
   COMMAND cogrec train --world ${PROJECT_SOURCE_DIR}/worlds/homemate_room.yaml

@@ -19,8 +19,10 @@ struct TrainingParams {
   // Horizontal distances from the table centre to the robot base [m].
   std::vector<double> distances_m = {0.9, 1.3, 1.7};
   // Base positions evenly around the table at each distance, the first on the side of the
-  // world's robot start.
-  int azimuths = 8;
+  // world's robot start. 16 (22.5 degrees apart): a box's geometric numbers change with the side
+  // seen, and on views no test scores 8 / 16 / 24 azimuths gave 223 / 232 / 226 of 264 at
+  // posterior >= 0.9 (docs/recognition.md).
+  int azimuths = 16;
   // Factors on every light's intensity and the ambient level of the world (1 = as in the file).
   std::vector<double> light_scales = {1.0, 0.25};
   // Seed of physics placement and Kinect noise: the same seed gives the same models.

@@ -32,10 +32,7 @@ class ObjectTrainingTest : public ::testing::Test {
       objects_->push_back(name);
       if (entry.role == sim::CatalogueEntry::Role::kTarget) targets_->push_back(name);
     }
-    TrainingParams params;
-    params.distances_m = {0.9, 1.3};
-    params.azimuths = 12;
-    params.light_scales = {1.0};
+    const TrainingParams params;  // as the build trains the shipped models
     report_ = std::make_unique<TrainingReport>();
     models_ = std::make_unique<recognition::ObjectModelSet>(
         TrainObjectModels(*world_, *objects_, params, report_.get()));
@@ -132,11 +129,11 @@ TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
 }
 
 // The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 61 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
-// one object joined, colour exemplars, training on whole objects; 23 of 66 at first): all views
-// for blue_box, cereal_box_b, orange_jar, purple_prism, red_can, tall_bottle_b, white_bowl and
-// yellow_cup; 5/6 green_bottle and tall_bottle_a; 3/6 cereal_box_a (its top width and circle
-// surface vary with the side seen). Enable it once the models or the fusion reach it.
+// 62 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
+// one object joined, colour exemplars, training on whole objects from 16 azimuths; 23 of 66 at
+// first): all views for blue_box, cereal_box_b, orange_jar, purple_prism, tall_bottle_a,
+// tall_bottle_b, white_bowl and yellow_cup; 5/6 cereal_box_a and green_bottle; 4/6 red_can.
+// Enable it once the models or the fusion reach it.
 TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();
