@@ -98,19 +98,23 @@ FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
   }
   out.mean_level = luma_sum / n;
 
-  // |a - b| of horizontal neighbours per channel, binned by their mean linear level.
-  std::vector<std::vector<float>> bins(kNoiseBins);
+  // Horizontal neighbours per channel, counted by their two codes: every statistic below
+  // depends on the codes alone, so a 256 x 256 table replaces a list of some 460k differences.
+  std::vector<int> pair_count(256 * 256, 0);
   for (int row = 0; row < cloud.height; row += params.noise_row_stride) {
     const std::uint8_t* line = &cloud.rgb[3 * static_cast<std::size_t>(row) * cloud.width];
-    for (int col = 0; col + 1 < cloud.width; ++col) {
-      for (int c = 0; c < 3; ++c) {
-        const int a = line[3 * col + c], b = line[3 * (col + 1) + c];
-        if (std::min(a, b) < kClipMargin || std::max(a, b) > 255 - kClipMargin) continue;
-        const double m = 0.5 * (linear[a] + linear[b]);
-        const int bin = static_cast<int>(m / kMaxBinLevel * kNoiseBins);
-        if (bin >= kNoiseBins) continue;
-        bins[bin].push_back(static_cast<float>(std::abs(linear[a] - linear[b])));
-      }
+    for (int i = 0; i + 3 < 3 * cloud.width; ++i) ++pair_count[256 * line[i] + line[i + 3]];
+  }
+  // |a - b| in linear units and how often it occurs, binned by the pair's mean linear level.
+  std::vector<std::vector<std::pair<float, int>>> bins(kNoiseBins);
+  for (int a = kClipMargin; a <= 255 - kClipMargin; ++a) {
+    for (int b = kClipMargin; b <= 255 - kClipMargin; ++b) {
+      const int count = pair_count[256 * a + b];
+      if (count == 0) continue;
+      const double m = 0.5 * (linear[a] + linear[b]);
+      const int bin = static_cast<int>(m / kMaxBinLevel * kNoiseBins);
+      if (bin >= kNoiseBins) continue;
+      bins[bin].emplace_back(static_cast<float>(std::abs(linear[a] - linear[b])), count);
     }
   }
 
@@ -120,27 +124,37 @@ FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
   const double read2 = sensor.rgb_read_noise * sensor.rgb_read_noise;
   std::vector<std::pair<double, double>> gain2;
   for (int k = 0; k < kNoiseBins; ++k) {
-    std::vector<float>& d = bins[k];
-    if (static_cast<int>(d.size()) < kMinPairsPerBin) continue;
-    out.noise_pairs += static_cast<int>(d.size());
-    auto mid = d.begin() + d.size() / 2;
-    std::nth_element(d.begin(), mid, d.end());
+    std::vector<std::pair<float, int>>& d = bins[k];
+    int pairs = 0;
+    for (const auto& [x, count] : d) pairs += count;
+    if (pairs < kMinPairsPerBin) continue;
+    out.noise_pairs += pairs;
+    // The median difference: the (pairs / 2)-th smallest, counting from 0.
+    std::sort(d.begin(), d.end());
+    float median = d.back().first;
+    for (int seen = 0; const auto& [x, count] : d) {
+      seen += count;
+      if (seen > pairs / 2) {
+        median = x;
+        break;
+      }
+    }
     // The median of 8-bit differences moves in whole code steps: it only sets the clip, and the
     // clipped second moment (continuous, quantisation adding step^2 / 12) gives the variance.
-    const double clip = kClipSigmas * *mid / kMadToSigma;
+    const double clip = kClipSigmas * median / kMadToSigma;
     double sum2 = 0.0;
     int kept = 0;
-    for (float x : d) {
+    for (const auto& [x, count] : d) {
       if (x > clip) continue;
-      sum2 += static_cast<double>(x) * x;
-      ++kept;
+      sum2 += static_cast<double>(count) * x * x;
+      kept += count;
     }
     if (kept == 0) continue;
     const double m = (k + 0.5) * kMaxBinLevel / kNoiseBins;
     const double step = CodeStep(m, sensor.rgb_gamma);
     const double var = 0.5 * sum2 / kept / kClippedVarianceShare;
     const double g2 = std::max(0.0, var - shot2 * m - step * step / 12.0) / read2;
-    gain2.emplace_back(g2, static_cast<double>(d.size()) / (var * var + 1e-18));
+    gain2.emplace_back(g2, static_cast<double>(pairs) / (var * var + 1e-18));
   }
   if (!gain2.empty()) out.gain = std::max(std::sqrt(WeightedMedian(std::move(gain2))), 0.05);
   out.illumination =
