@@ -47,7 +47,7 @@ struct AdaptiveConfidenceParams {
   double full_colour_separation = 0.1;
   // Geometric confidence 1 / (1 + (excess / half_noise_cells)^2), excess = max(0, sigma_z /
   // cell size - free_noise_cells): the cell means average out noise under a cell (sigma_z reaches
-  // one 7 mm cell at about 2 m), and points spill into the neighbouring cells beyond [cells]. Any
+  // one 5 mm cell at 1.8 m), and points spill into the neighbouring cells beyond [cells]. Any
   // pull toward 0.5, however small, doubles a rival's floored likelihood, hence the free zone;
   // half a cell lost views at 1.5 m on the same measurement, one cell lost none.
   double geometric_free_noise_cells = 1.0;
@@ -72,7 +72,7 @@ struct FrameEnvironment {
 // left out) are binned by their linear level; per bin the robust noise sigma (median absolute
 // difference) less the shot and quantisation parts gives (read g)^2; the bins' weighted median is
 // taken. Flat surfaces (table top, walls, floor) dominate a room image, so texture and edges stay
-// in the tails. Throws InputError when params are invalid.
+// in the tails. Throws InputError when sensor or params are invalid.
 FrameEnvironment MeasureFrameEnvironment(const OrganizedCloud& cloud,
                                          const SensorModelParams& sensor = {},
                                          const AdaptiveConfidenceParams& params = {});

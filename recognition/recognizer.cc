@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -150,10 +152,14 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         const RecognizedObject trial =
             Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
         // The union must explain the pixels at least as well as the better part alone: compared
-        // by the evidence, since posteriors near 1 round to 1 for parts and union alike.
-        const double stronger = std::max(EvidenceLogRatio(model, occluded.likelihoods),
-                                         EvidenceLogRatio(model, occluder.likelihoods));
-        if (trial.best_model != model || !(EvidenceLogRatio(model, trial.likelihoods) >= stronger)) {
+        // by the evidence, since posteriors near 1 round to 1 for parts and union alike. (Floored
+        // likelihoods keep it finite; an undefined one counts as no evidence at all.)
+        auto evidence = [model](const RecognizedObject& o) {
+          const double e = EvidenceLogRatio(model, o.likelihoods);
+          return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
+        };
+        const double stronger = std::max(evidence(occluded), evidence(occluder));
+        if (trial.best_model != model || evidence(trial) < stronger) {
           rejected.insert(pair);
           continue;
         }
@@ -205,6 +211,7 @@ RecognizedObject Recognizer::AnalyseJoined(const OrganizedCloud& cloud, const Ca
                                     static_cast<int>(segments.size()) - 1);
   object.id = *std::min_element(ids.begin(), ids.end());
   object.context_index = context;
+  object.segment_index = *parts.begin();
   return object;
 }
 

@@ -100,7 +100,8 @@ class Recognizer {
   // The objects `ids` of `result` (from Recognize on `cloud` with intrinsics K), all of one
   // context, joined into one and analysed beside the context's other segments as Recognize
   // analyses each: for training on an object alone that the segmentation split, where the
-  // pixels' labels say which segments are its parts. segment_index is that of the first part.
+  // pixels' labels say which segments are its parts. segment_index is that of the first part
+  // (in the context's segment list), id the smallest of ids.
   // Throws InputError when ids is empty, names no object of result or spans contexts.
   RecognizedObject AnalyseJoined(const OrganizedCloud& cloud, const CameraIntrinsics& K,
                                  const RecognitionResult& result,

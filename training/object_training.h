@@ -72,8 +72,10 @@ recognition::ObjectModelSet TrainObjectModels(const sim::WorldConfig& base_world
 struct EvaluationParams {
   std::vector<double> distances_m = {1.1, 1.5};
   int azimuths = 8;
-  // Azimuths are offset by this fraction of a step so that they fall between training views.
-  double azimuth_offset_steps = 0.5;
+  // Azimuths are offset by this fraction of a step so that they fall between training views
+  // (with 8 azimuths, half a step would land on the odd ones of TrainingParams' 16: a quarter
+  // lies midway).
+  double azimuth_offset_steps = 0.25;
   std::vector<double> light_scales = {1.0};
   unsigned seed = 2;
   sim::GlContextKind context = sim::GlContextKind::kOsmesa;

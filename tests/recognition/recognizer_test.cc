@@ -2,6 +2,9 @@
 // models each is classified through equation (1) and its target posterior reaches the search.
 #include "recognition/recognizer.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
@@ -70,6 +73,33 @@ TEST_F(RecognizerTest, ClassifiesWithModelsAndSharesTheTargetPosterior) {
       }
     }
   }
+}
+
+TEST_F(RecognizerTest, AnalyseJoinedMeasuresTwoSegmentsAsOne) {
+  const OrganizedCloud cloud = CloudFromFrame(*frame_);
+  const Recognizer recognizer;
+  const RecognitionResult result = recognizer.Recognize(cloud, frame_->X_WC, frame_->rgb_intrinsics);
+  ASSERT_GE(result.objects.size(), 2u);
+  ASSERT_EQ(result.objects[0].context_index, result.objects[1].context_index);
+  const RecognizedObject one =
+      recognizer.AnalyseJoined(cloud, frame_->rgb_intrinsics, result, {1});
+  // One part alone is measured as Recognize measured it.
+  EXPECT_EQ(one.features.geometric.AsArray(), result.objects[0].features.geometric.AsArray());
+  const RecognizedObject both =
+      recognizer.AnalyseJoined(cloud, frame_->rgb_intrinsics, result, {2, 1});
+  EXPECT_EQ(both.id, 1);
+  EXPECT_EQ(both.segment_index, result.objects[0].segment_index);
+  // The union's median range lies between its parts'.
+  const double near = std::min(result.objects[0].environment.distance_m,
+                               result.objects[1].environment.distance_m);
+  const double far = std::max(result.objects[0].environment.distance_m,
+                              result.objects[1].environment.distance_m);
+  EXPECT_GE(both.environment.distance_m, near);
+  EXPECT_LE(both.environment.distance_m, far);
+  EXPECT_THROW(recognizer.AnalyseJoined(cloud, frame_->rgb_intrinsics, result, {}), InputError);
+  EXPECT_THROW(recognizer.AnalyseJoined(cloud, frame_->rgb_intrinsics, result,
+                                        {static_cast<int>(result.objects.size()) + 1}),
+               InputError);
 }
 
 TEST_F(RecognizerTest, ATargetWithoutAModelIsAnInputError) {

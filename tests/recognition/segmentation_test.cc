@@ -65,6 +65,20 @@ TEST(TwoTouchingBoxes, GiveTwoSegmentsWithPose) { ExpectTwoTouchingBoxes(true); 
 // 0.37 with min_crease_rise_rad at 8 to 25 degrees); enable once the crease test separates them.
 TEST(TwoTouchingBoxes, DISABLED_GiveTwoSegmentsWithoutPose) { ExpectTwoTouchingBoxes(false); }
 
+TEST(JoinSegments, UnitesCellsPixelsAndPointsAndKeepsTheSmallerId) {
+  ObjectSegment a, b;
+  a.id = 4, a.cells = {7, 2}, a.pixels = {30, 10}, a.point_count = 1;
+  a.centroid_C = Eigen::Vector3d(0.0, 0.0, 1.0);
+  b.id = 2, b.cells = {5}, b.pixels = {20}, b.point_count = 3;
+  b.centroid_C = Eigen::Vector3d(0.4, 0.0, 1.0);
+  const ObjectSegment whole = JoinSegments(a, b);
+  EXPECT_EQ(whole.id, 2);
+  EXPECT_EQ(whole.cells, (std::vector<int>{2, 5, 7}));
+  EXPECT_EQ(whole.pixels, (std::vector<int>{10, 20, 30}));
+  EXPECT_EQ(whole.point_count, 4);
+  EXPECT_TRUE(whole.centroid_C.isApprox(Eigen::Vector3d(0.3, 0.0, 1.0)));
+}
+
 TEST(SegmentOctree, RejectsInvalidParams) {
   SegmentationParams params;
   params.min_segment_points = 0;

@@ -51,13 +51,17 @@ class ObjectTrainingTest : public ::testing::Test {
     world_.reset();
   }
 
-  // Held-out viewpoints: between the training azimuths, at a distance not trained on.
+  // Held-out viewpoints: midway between the training azimuths (11.25 degrees from the nearest of
+  // the 16), at a distance not trained on, with other sensor noise.
   static EvaluationParams HeldOut() {
     EvaluationParams params;
     params.distances_m = {1.1};
-    params.azimuths = 8;
+    params.azimuths = 16;
     params.azimuth_offset_steps = 0.5;
     params.seed = 2;
+    if (TrainingParams{}.azimuths != 16) {
+      ADD_FAILURE() << "the held-out azimuths are chosen between 16 training azimuths: choose anew";
+    }
     return params;
   }
 
@@ -129,11 +133,11 @@ TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
 }
 
 // The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 62 of 66 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
-// one object joined, colour exemplars, training on whole objects from 16 azimuths; 23 of 66 at
-// first): all views for blue_box, cereal_box_b, orange_jar, purple_prism, tall_bottle_a,
-// tall_bottle_b, white_bowl and yellow_cup; 5/6 cereal_box_a and green_bottle; 4/6 red_can.
-// Enable it once the models or the fusion reach it.
+// 81 of 88 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
+// one object joined, colour exemplars, training on whole objects from 16 azimuths; on the former
+// 66 views, 23 at first and 58 before the last two): all views for blue_box, cereal_box_a,
+// cereal_box_b, orange_jar, purple_prism, tall_bottle_a and white_bowl; 7/8 green_bottle and
+// yellow_cup, 6/8 tall_bottle_b, 5/8 red_can. Enable it once the models or the fusion reach it.
 TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();
