@@ -179,17 +179,10 @@ search::DetectionModel CalibrateDetection(const sim::WorldConfig& base_world,
                                 p_WTarget.y() + place->base_distance_m * std::sin(azimuth),
                                 azimuth + M_PI};
           if (bench.physics().BaseCollides(base)) continue;
-          // Aim at the settled target: the camera moves a little with the tilt.
-          const RigidTransform X_WB = base.ToTransform();
-          double tilt = -angle;
-          Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();
-          for (int step = 0; step < 3; ++step) {
-            p_WC = robot->X_WRgb(X_WB, 0.0, tilt).translation();
-            tilt = std::clamp(-search::ViewingAngleRad(p_WC, p_WTarget), robot->tilt_min_rad(),
-                              robot->tilt_max_rad());
-          }
-          const sim::SimFrame frame = bench.Capture(base, 0.0, tilt);
-          p_WC = frame.frame.X_WC.translation();
+          // Aim at the settled target.
+          const sim::SimFrame frame =
+              bench.Capture(base, 0.0, TiltOnto(*robot, base.ToTransform(), p_WTarget, -angle));
+          const Eigen::Vector3d p_WC = frame.frame.X_WC.translation();
           const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
           const recognition::RecognitionResult result =
               recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);

@@ -117,16 +117,8 @@ void RenderLooks(const sim::WorldConfig& base_world, const std::string& object,
         on_look(view, nullptr);
         continue;
       }
-      // The camera moves a little with the tilt: a few fixed-point steps settle it.
-      const RigidTransform X_WB = base.ToTransform();
-      double tilt = 0.0;
-      for (int step = 0; step < 3; ++step) {
-        const Eigen::Vector3d p_WC = robot.X_WRgb(X_WB, 0.0, tilt).translation();
-        const double horizontal = (p_WC.head<2>() - p_WTarget.head<2>()).norm();
-        tilt = -std::atan2(p_WC.z() - p_WTarget.z(), horizontal);
-        tilt = std::clamp(tilt, robot.tilt_min_rad(), robot.tilt_max_rad());
-      }
-      const sim::SimFrame frame = bench.Capture(base, 0.0, tilt);
+      const sim::SimFrame frame =
+          bench.Capture(base, 0.0, TiltOnto(robot, base.ToTransform(), p_WTarget));
       const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
       const RecognitionResult result =
           recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);

@@ -1,6 +1,9 @@
 #include "training/solo_views.h"
 
+#include <algorithm>
+
 #include "core/input_error.h"
+#include "search/camera_model.h"
 
 namespace cogrec::training {
 
@@ -21,6 +24,17 @@ sim::WorldConfig SoloWorld(const sim::WorldConfig& base, const std::string& obje
   world.ambient *= light_scale;
   world.seed = seed;
   return world;
+}
+
+double TiltOnto(const sim::RobotModel& robot, const RigidTransform& X_WB,
+                const Eigen::Vector3d& p_WTarget, double initial_tilt_rad) {
+  double tilt = initial_tilt_rad;
+  for (int step = 0; step < 3; ++step) {
+    const Eigen::Vector3d p_WC = robot.X_WRgb(X_WB, 0.0, tilt).translation();
+    tilt = std::clamp(-search::ViewingAngleRad(p_WC, p_WTarget), robot.tilt_min_rad(),
+                      robot.tilt_max_rad());
+  }
+  return tilt;
 }
 
 const recognition::RecognizedObject* MatchSoloObject(const recognition::RecognitionResult& result,

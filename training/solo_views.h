@@ -5,7 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "core/pose.h"
 #include "recognition/recognizer.h"
+#include "sim/robot_model.h"
 #include "sim/world_config.h"
 
 namespace cogrec::training {
@@ -15,6 +19,12 @@ namespace cogrec::training {
 sim::WorldConfig SoloWorld(const sim::WorldConfig& base, const std::string& object,
                            double light_scale, unsigned seed,
                            std::optional<double> table_height_m = std::nullopt);
+
+// The tilt, within the head's range, that aims the RGB camera (pan 0) of the robot at base X_WB
+// onto p_WTarget. The camera moves a little with the tilt: three fixed-point steps from
+// `initial_tilt_rad` settle it.
+double TiltOnto(const sim::RobotModel& robot, const RigidTransform& X_WB,
+                const Eigen::Vector3d& p_WTarget, double initial_tilt_rad = 0.0);
 
 // The recognized object whose segment covers most pixels of label 1 (the solo object), or
 // nullptr when no segment touches it. `object_pixels` and `overlap_pixels`, when given, receive

@@ -2,7 +2,6 @@
 
 // One rendered look at a catalogue object alone on the room's first table, the lights scaled:
 // the frames the adaptive-confidence tests measure.
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -30,17 +29,8 @@ inline sim::SimFrame CaptureSolo(const sim::WorldConfig& room, const std::string
                                                   room.robot.start_x_m - p_WTarget.x());
   const BasePose2d base{p_WTarget.x() + distance_m * std::cos(azimuth),
                         p_WTarget.y() + distance_m * std::sin(azimuth), azimuth + M_PI};
-  const sim::RobotModel& robot = bench.robot();
-  double tilt = 0.0;
-  // The camera moves a little with the tilt: a few fixed-point steps settle it.
-  for (int step = 0; step < 3; ++step) {
-    const Eigen::Vector3d p_WC =
-        robot.X_WRgb(base.ToTransform(), 0.0, tilt).translation();
-    const double horizontal = (p_WC.head<2>() - p_WTarget.head<2>()).norm();
-    tilt = std::clamp(-std::atan2(p_WC.z() - p_WTarget.z(), horizontal), robot.tilt_min_rad(),
-                      robot.tilt_max_rad());
-  }
-  return bench.Capture(base, 0.0, tilt);
+  return bench.Capture(base, 0.0,
+                       training::TiltOnto(bench.robot(), base.ToTransform(), p_WTarget));
 }
 
 }  // namespace cogrec::recognition::testing
