@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -28,16 +29,29 @@ void CheckLikelihoods(const FeatureLikelihoods& likelihoods) {
   }
 }
 
+// The negative likelihood's factor of one feature row: the largest positive likelihood among the
+// objects other than i.
+double BestRival(const std::vector<double>& row, int i) {
+  double rival = 0.0;
+  for (std::size_t j = 0; j < row.size(); ++j) {
+    if (static_cast<int>(j) != i) rival = std::max(rival, row[j]);
+  }
+  return rival;
+}
+
+void CheckIndex(int i, const FeatureLikelihoods& likelihoods, const char* caller) {
+  if (i < 0 || i >= static_cast<int>(likelihoods.objects.size())) {
+    throw InputError(std::string(caller) + ": object index " + std::to_string(i) +
+                     " out of range");
+  }
+}
+
 double PosteriorUnchecked(int i, const FeatureLikelihoods& likelihoods, double prior_i) {
   double pos = 1.0;
   double neg = 1.0;
   for (const std::vector<double>& row : likelihoods.per_feature) {
-    double rival = 0.0;
-    for (std::size_t j = 0; j < row.size(); ++j) {
-      if (static_cast<int>(j) != i) rival = std::max(rival, row[j]);
-    }
     pos *= row[i];
-    neg *= rival;
+    neg *= BestRival(row, i);
   }
   const double numerator = neg * (1.0 - prior_i);
   const double denominator = pos * prior_i;
@@ -49,9 +63,7 @@ double PosteriorUnchecked(int i, const FeatureLikelihoods& likelihoods, double p
 
 double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i) {
   CheckLikelihoods(likelihoods);
-  if (i < 0 || i >= static_cast<int>(likelihoods.objects.size())) {
-    throw InputError("Posterior: object index " + std::to_string(i) + " out of range");
-  }
+  CheckIndex(i, likelihoods, "Posterior");
   if (!(prior_i >= 0.0 && prior_i <= 1.0)) {
     throw InputError("Posterior: prior must be in [0, 1], got " + std::to_string(prior_i));
   }
@@ -60,16 +72,10 @@ double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i) {
 
 double EvidenceLogRatio(int i, const FeatureLikelihoods& likelihoods) {
   CheckLikelihoods(likelihoods);
-  if (i < 0 || i >= static_cast<int>(likelihoods.objects.size())) {
-    throw InputError("EvidenceLogRatio: object index " + std::to_string(i) + " out of range");
-  }
+  CheckIndex(i, likelihoods, "EvidenceLogRatio");
   double sum = 0.0;
   for (const std::vector<double>& row : likelihoods.per_feature) {
-    double rival = 0.0;
-    for (std::size_t j = 0; j < row.size(); ++j) {
-      if (static_cast<int>(j) != i) rival = std::max(rival, row[j]);
-    }
-    sum += std::log(row[i]) - std::log(rival);
+    sum += std::log(row[i]) - std::log(BestRival(row, i));
   }
   return sum;
 }
