@@ -28,6 +28,23 @@ double MsSince(Clock::time_point start) {
 // Stage order of RecognitionResult::timings.
 enum Stage { kContexts, kOctree, kSegmentation, kOcclusion, kFeatures, kFusion, kObservation };
 
+// `segments` with the ones at indices `parts` replaced by their union, which comes last, as the
+// segmentation would have made it.
+std::vector<ObjectSegment> WithPartsJoined(const std::vector<ObjectSegment>& segments,
+                                           const std::set<int>& parts) {
+  std::vector<ObjectSegment> out;
+  std::optional<ObjectSegment> whole;
+  for (int s = 0; s < static_cast<int>(segments.size()); ++s) {
+    if (!parts.count(s)) {
+      out.push_back(segments[s]);
+    } else {
+      whole = whole ? JoinSegments(*whole, segments[s]) : segments[s];
+    }
+  }
+  out.push_back(*whole);
+  return out;
+}
+
 }  // namespace
 
 bool RecognizerParams::IsValid(std::string* error) const {
@@ -143,12 +160,9 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         const int model = occluded.best_model;
         const std::pair<int, int> pair = std::minmax(segments[a].id, segments[b].id);
         if (model < 0 || occluder.best_model != model || rejected.count(pair)) continue;
-        // The union, as the segmentation would have made it, in the list in place of the parts.
-        std::vector<ObjectSegment> joined;
-        for (std::size_t k = 0; k < segments.size(); ++k) {
-          if (k != a && k != b) joined.push_back(segments[k]);
-        }
-        joined.push_back(JoinSegments(segments[a], segments[b]));
+        // The union in the list in place of the parts.
+        std::vector<ObjectSegment> joined =
+            WithPartsJoined(segments, {static_cast<int>(a), static_cast<int>(b)});
         const RecognizedObject trial =
             Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
         // The union must explain the pixels at least as well as the better part alone: compared
@@ -197,16 +211,7 @@ RecognizedObject Recognizer::AnalyseJoined(const OrganizedCloud& cloud, const Ca
     parts.insert(object.segment_index);
   }
   const ContextSegments& cs = result.front_end[context];
-  std::vector<ObjectSegment> segments;
-  std::optional<ObjectSegment> whole;
-  for (int s = 0; s < static_cast<int>(cs.segments.size()); ++s) {
-    if (!parts.count(s)) {
-      segments.push_back(cs.segments[s]);
-    } else {
-      whole = whole ? JoinSegments(*whole, cs.segments[s]) : cs.segments[s];
-    }
-  }
-  segments.push_back(*whole);
+  const std::vector<ObjectSegment> segments = WithPartsJoined(cs.segments, parts);
   RecognizedObject object = Analyse(cloud, K, result.environment, cs, segments,
                                     static_cast<int>(segments.size()) - 1);
   object.id = *std::min_element(ids.begin(), ids.end());
