@@ -183,9 +183,19 @@ ObjectEnvironment MeasureObjectEnvironment(const OrganizedCloud& cloud,
   out.depth_noise_m = sensor.AxialNoiseM(out.distance_m);
 
   // HSV value v = max / 255 and saturation s = (max - min) / max; a code's noise sigma from the
-  // sensor model at the estimated gain, the saturation's about sqrt(2) sigma / max.
+  // sensor model at the estimated gain, the saturation's about sqrt(2) sigma / max. Both depend
+  // on the pixel's largest code alone: one table of each over the 256 codes.
   const double gamma = sensor.rgb_gamma;
   const double read = sensor.rgb_read_noise * frame.gain;
+  std::array<double, 256> sigma_v{}, sigma_s{};
+  for (int hi = 0; hi < 256; ++hi) {
+    const double v = hi / 255.0;
+    const double m = std::pow(std::max(v, 1e-3), gamma);
+    const double sigma_linear =
+        std::sqrt(sensor.rgb_shot_noise * sensor.rgb_shot_noise * m + read * read);
+    sigma_v[hi] = sigma_linear / CodeStep(m, gamma) / 255.0;
+    sigma_s[hi] = std::sqrt(2.0) * sigma_v[hi] / std::max(v, 1.0 / 255.0);
+  }
   const double k = params.colour_stable_sigmas;
   double saturation_sum = 0.0;
   int stable = 0;
@@ -195,16 +205,11 @@ ObjectEnvironment MeasureObjectEnvironment(const OrganizedCloud& cloud,
     const double v = hi / 255.0;
     const double s = hi > 0 ? static_cast<double>(hi - lo) / hi : 0.0;
     saturation_sum += s;
-    const double m = std::pow(std::max(v, 1e-3), gamma);
-    const double sigma_linear =
-        std::sqrt(sensor.rgb_shot_noise * sensor.rgb_shot_noise * m + read * read);
-    const double sigma_v = sigma_linear / CodeStep(m, gamma) / 255.0;
-    const double sigma_s = std::sqrt(2.0) * sigma_v / std::max(v, 1.0 / 255.0);
     // Dark pixels are achromatic whatever their saturation; bright ones by their saturation.
-    if (v + k * sigma_v < colour.min_value) {
+    if (v + k * sigma_v[hi] < colour.min_value) {
       ++stable;
-    } else if (v - k * sigma_v >= colour.min_value &&
-               std::abs(s - colour.min_saturation) >= k * sigma_s) {
+    } else if (v - k * sigma_v[hi] >= colour.min_value &&
+               std::abs(s - colour.min_saturation) >= k * sigma_s[hi]) {
       ++stable;
     }
   }
