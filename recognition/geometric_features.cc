@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <set>
@@ -116,6 +117,7 @@ bool GeometricFeatureParams::IsValid(std::string* error) const {
   if (!(top_layer_cells >= 0.0)) return fail("top_layer_cells: must be at least 0");
   if (!(middle_layer_cells >= 0.0)) return fail("middle_layer_cells: must be at least 0");
   if (!(circle_margin_cells >= 0.0)) return fail("circle_margin_cells: must be at least 0");
+  if (top_cell_rank < 1) return fail("top_cell_rank: must be at least 1");
   return true;
 }
 
@@ -130,8 +132,12 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
   if (cells_P.empty()) return f;
   const double s = cell_size_m;
 
-  double top_z = -std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : cells_P) top_z = std::max(top_z, p.z());
+  std::vector<double> heights;
+  heights.reserve(cells_P.size());
+  for (const Eigen::Vector3d& p : cells_P) heights.push_back(p.z());
+  const auto rank = std::min<std::size_t>(params.top_cell_rank, heights.size());
+  std::nth_element(heights.begin(), heights.begin() + (rank - 1), heights.end(), std::greater<>());
+  const double top_z = heights[rank - 1];
   f.height_m = top_z;
 
   Polygon top_xy, middle_xy, all_xy;

@@ -17,7 +17,8 @@ namespace cogrec::recognition {
 //
 // Each cell stands for the mean of the points in it (Cell::mean_C). Definitions, with s the cell
 // size and "footprint" a set of cells projected on the plane:
-// - top layer: cells whose height is within top_layer_cells * s of the highest cell;
+// - top: the height of the top_cell_rank-th highest cell;
+// - top layer: cells whose height is at least the top less top_layer_cells * s;
 // - middle layer: cells whose height is within middle_layer_cells * s of half the object height;
 // - a layer's hull: the 2D convex hull of its cells' (x, y). Cell means on a straight edge that
 //   runs off the cell grid reach the edge itself, so the hull is not grown; on an edge aligned
@@ -25,6 +26,12 @@ namespace cogrec::recognition {
 // - a layer's width and length: the sides of the minimum-area rectangle around its hull, width
 //   <= length.
 struct GeometricFeatureParams {
+  // The object's top is the height of its top_cell_rank-th highest cell (1 = the highest), so
+  // that a cell or two of stray depth above a rim do not set it: one flying pixel 7 mm above a
+  // can's lid left half the lid below the top layer and read it as a ring. On rendered views no
+  // test scores (seeds 3 and 4, 528 views) ranks 1, 2, 3, 4 and 6 gave 474, 482, 482, 482 and
+  // 481 at posterior >= 0.9.
+  int top_cell_rank = 3;
   double top_layer_cells = 2.0;
   double middle_layer_cells = 1.0;
   // A cell lies outside the fitted circle when its (x, y) is farther than the radius plus this
@@ -35,7 +42,7 @@ struct GeometricFeatureParams {
 };
 
 struct GeometricFeatures {
-  // Height of the highest cell above the plane [m].
+  // Height of the top above the plane [m].
   double height_m = 0.0;
   // Area of the top layer's hull [m^2].
   double top_area_m2 = 0.0;

@@ -136,6 +136,24 @@ TEST(GeometricFeaturesTest, Cylinder66x122) {
   EXPECT_LT(f.circle_surface, 0.02);
 }
 
+// A flying pixel or two above a rim (the Kinect's mixed depths at an edge) must not set the top:
+// with the highest cell as the top, the top layer would keep only the cells within 1 cm of the
+// stray one and read a full can's top as a ring.
+TEST(GeometricFeaturesTest, TwoStrayCellsAboveTheTopDoNotMoveIt) {
+  const double d = 0.066, h = 0.122;
+  std::vector<Eigen::Vector3d> cells = CellsOf(CylinderSurface(d, h, {0.0, 0.0}));
+  const GeometricFeatures clean = ComputeGeometricFeatures(cells, kCell);
+  cells.push_back({0.03, 0.0, h + 0.007});
+  cells.push_back({-0.01, 0.03, h + 0.009});
+  const GeometricFeatures f = ComputeGeometricFeatures(cells, kCell);
+  ExpectLength(f.height_m, h, "height");
+  ExpectWithin5Percent(f.top_area_m2, clean.top_area_m2, "top area");
+  EXPECT_LT(f.concave_index, 0.05);
+  // Taking the highest cell instead reads the stray one as the top.
+  const GeometricFeatures highest = ComputeGeometricFeatures(cells, kCell, {.top_cell_rank = 1});
+  EXPECT_NEAR(highest.height_m, h + 0.009, 1e-9);
+}
+
 TEST(GeometricFeaturesTest, RingTopIsConcave) {
   // A tube: the side wall only, open at the top.
   std::vector<Eigen::Vector3d> points;
@@ -153,6 +171,9 @@ TEST(GeometricFeaturesTest, EmptyAndBadInput) {
   const std::vector<Eigen::Vector3d> one{{0.0, 0.0, 0.05}};
   EXPECT_THROW(ComputeGeometricFeatures(one, 0.0), InputError);
   EXPECT_THROW(ComputeGeometricFeatures(one, kCell, {.top_layer_cells = -1.0}), InputError);
+  EXPECT_THROW(ComputeGeometricFeatures(one, kCell, {.top_cell_rank = 0}), InputError);
+  // Fewer cells than the rank: the lowest is the top.
+  EXPECT_EQ(ComputeGeometricFeatures(one, kCell).height_m, 0.05);
 }
 
 // Angle between two hues, wrapping at 2 pi [rad].

@@ -133,11 +133,9 @@ TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
 }
 
 // The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 81 of 88 views (SIFT matched across all objects' banks, halved geometric sigma floors, parts of
-// one object joined, colour exemplars, training on whole objects from 16 azimuths; on the former
-// 66 views, 23 at first and 58 before the last two): all views for blue_box, cereal_box_a,
-// cereal_box_b, orange_jar, purple_prism, tall_bottle_a and white_bowl; 7/8 green_bottle and
-// yellow_cup, 6/8 tall_bottle_b, 5/8 red_can. Enable it once the models or the fusion reach it.
+// 85 of 88 views (81 before the top was taken at the third-highest cell; on the former 66 views,
+// 23 at first): all views but one of green_bottle and two of tall_bottle_b. Enable it once the
+// models or the fusion reach it.
 TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();
