@@ -36,8 +36,11 @@ struct GaussianModel {
 struct ColourModel {
   std::vector<std::vector<ColourCluster>> views;
   // Order of ColourCluster::AsArray(): hue [rad], saturation, scale, orientation [rad],
-  // photometric ratio, pixel fraction, scattering index.
-  std::array<double, ColourCluster::kCount> sigmas = {0.3, 0.15, 0.01, 0.5, 0.3, 0.15, 0.2};
+  // photometric ratio, pixel fraction, scattering index. Half of the first choice (0.3, 0.15,
+  // 0.01, 0.5, 0.3, 0.15, 0.2): on rendered views no test scores (seeds 3 and 4, 528 views at
+  // light 1 and 0.25) the factors 1, 0.8, 0.7, 0.6, 0.5 and 0.4 on all seven gave 482, 487, 491,
+  // 494, 495 and 493 at posterior >= 0.9 (docs/recognition.md).
+  std::array<double, ColourCluster::kCount> sigmas = {0.15, 0.075, 0.005, 0.25, 0.15, 0.075, 0.1};
 
   double Likelihood(const std::vector<ColourCluster>& measured) const;
   // One exemplar's likelihood, not floored.

@@ -368,10 +368,11 @@ TEST(FeatureModelsTest, ColourLikelihoodMatchesBestClusterAndWrapsHue) {
   ColourCluster red{.mean_hue_rad = 0.05, .mean_saturation = 0.9, .pixel_fraction = 1.0};
   const ColourModel model{.views = {{red}}};
   EXPECT_DOUBLE_EQ(model.Likelihood({red}), 1.0);
-  // Hue 2 pi - 0.05 is 0.1 rad from 0.05: d^2 = (0.1 / 0.3)^2.
+  // Hue 2 pi - 0.05 is 0.1 rad from 0.05: d^2 = (0.1 / sigma_hue)^2.
   ColourCluster wrapped = red;
   wrapped.mean_hue_rad = 2 * kPi - 0.05;
-  EXPECT_NEAR(model.Likelihood({wrapped}), std::exp(-0.5 * (0.1 / 0.3) * (0.1 / 0.3)), 1e-9);
+  const double z = 0.1 / model.sigmas[0];
+  EXPECT_NEAR(model.Likelihood({wrapped}), std::exp(-0.5 * z * z), 1e-9);
   // The best of several measured clusters counts.
   ColourCluster blue = red;
   blue.mean_hue_rad = 4.19;

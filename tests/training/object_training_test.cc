@@ -120,23 +120,10 @@ TEST_F(ObjectTrainingTest, LearnsOneModelPerCatalogueObject) {
   }
 }
 
-// Regression floor while the bar below is not met: every held-out view's best match is
-// the object itself (measured: 66 of 66 views, a diagonal confusion matrix).
-TEST_F(ObjectTrainingTest, NormalLightBestMatchIsTheObjectItself) {
-  const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
-  RecordProperty("confusion_matrix", report.ConfusionMatrixText());
-  Print("normal light, all features", report);
-  for (const std::string& object : *objects_) {
-    ASSERT_GT(report.Rendered(object), 0) << object;
-    EXPECT_EQ(report.Correct(object, 0.0), report.Rendered(object)) << object;
-  }
-}
-
-// The bar: posterior >= 0.9 on every view. Disabled because it is not met yet: measured
-// 85 of 88 views (81 before the top was taken at the third-highest cell; on the former 66 views,
-// 23 at first): all views but one of green_bottle and two of tall_bottle_b. Enable it once the
-// models or the fusion reach it.
-TEST_F(ObjectTrainingTest, DISABLED_NormalLightRecognisesEveryObjectAlone) {
+// The bar: every object alone recognised as itself with posterior >= 0.9, here on every
+// held-out view (88, 8 an object). Measured as shipped: 88 of 88 (81 before the top was taken at
+// the third-highest cell and the colour sigmas halved; 23 of the former 66 views at first).
+TEST_F(ObjectTrainingTest, NormalLightRecognisesEveryObjectAlone) {
   const EvaluationReport report = EvaluateRecognition(*world_, *objects_, *models_, HeldOut());
   const std::string matrix = report.ConfusionMatrixText();
   RecordProperty("confusion_matrix", matrix);
