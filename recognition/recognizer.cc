@@ -61,6 +61,10 @@ bool RecognizerParams::IsValid(std::string* error) const {
     if (error != nullptr) *error = "adaptive." + inner;
     return false;
   }
+  if (!(merge_evidence_tolerance >= 0.0)) {
+    if (error != nullptr) *error = "merge_evidence_tolerance: must be at least 0";
+    return false;
+  }
   return true;
 }
 
@@ -165,15 +169,16 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
             WithPartsJoined(segments, {static_cast<int>(a), static_cast<int>(b)});
         const RecognizedObject trial =
             Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
-        // The union must explain the pixels at least as well as the better part alone: compared
-        // by the evidence, since posteriors near 1 round to 1 for parts and union alike. (Floored
+        // The union must explain the pixels about as well as the better part alone: compared by
+        // the evidence, since posteriors near 1 round to 1 for parts and union alike. (Floored
         // likelihoods keep it finite; an undefined one counts as no evidence at all.)
         auto evidence = [model](const RecognizedObject& o) {
           const double e = EvidenceLogRatio(model, o.likelihoods);
           return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
         };
         const double stronger = std::max(evidence(occluded), evidence(occluder));
-        if (trial.best_model != model || evidence(trial) < stronger) {
+        if (trial.best_model != model ||
+            evidence(trial) < stronger - params_.merge_evidence_tolerance) {
           rejected.insert(pair);
           continue;
         }

@@ -23,11 +23,18 @@ struct RecognizerParams {
   AdaptiveConfidenceParams adaptive;
   // With models: two segments of one context that border each other as occluder and occluded
   // (an OBC of one names the other), that best-match the same model, and whose union matches it
-  // at least as well as the better part alone (by the evidence of equation (1)), are one object
-  // that the segmentation split by its own shape (a bowl's near rim hides its inside) and become
-  // one segment. The union's occlusion, features and posteriors are computed anew; two touching
-  // objects, even two of a kind, do not pass, since their union measures like neither.
+  // about as well as the better part alone (its evidence, the log of equation (1)'s ratio, at
+  // most merge_evidence_tolerance below the part's), are one object that the segmentation split
+  // by its own shape (a bowl's near rim hides its inside) and become one segment. The union's
+  // occlusion, features and posteriors are computed anew; two touching objects, even two of a
+  // kind, do not pass, since their union measures like neither.
   bool merge_parts_of_one_object = true;
+  // ln 10: a union within a factor 10 of the better part's ratio. The yellow cup seen into from
+  // the cup_in_plain_view start splits into its body (evidence 14.2) and its inside (0.8); the
+  // whole cup has 12.8, all three sure of the cup, and with no tolerance the body alone stood for
+  // the cup 2 cm off its centre. 1, ln 10 and 5 gave the same results on the tests and on the
+  // tuning views (docs/recognition.md).
+  double merge_evidence_tolerance = 2.302585092994046;
 
   // False, with a message naming the field and the rule, when a value is out of range.
   bool IsValid(std::string* error) const;

@@ -94,6 +94,48 @@ TEST(PartMergeTest, BowlSplitByItsRimIsOneObject) {
   EXPECT_EQ(merged.objects.size() + 1, split.objects.size());
 }
 
+// The yellow cup seen into from the cup_in_plain_view start (the errand's first look) splits
+// into its body and its inside. Both parts and the whole cup are sure of the cup, the body alone
+// by more evidence than the whole: the merge takes the union within its tolerance, so that the
+// cup is one segment centred on the cup.
+TEST(PartMergeTest, CupSplitByItsRimIsOneObject) {
+  sim::TestBench bench(
+      sim::LoadWorldConfig(std::string(COGREC_SOURCE_DIR) + "/worlds/cup_in_plain_view.yaml"), {});
+  const sim::RobotConfig& start = bench.world().robot;
+  const auto cup = std::find_if(bench.physics().objects().begin(), bench.physics().objects().end(),
+                                [](const sim::SettledObject& o) { return o.model == "yellow_cup"; });
+  ASSERT_NE(cup, bench.physics().objects().end());
+  const auto label = static_cast<std::uint16_t>(cup->label_id);
+  Look look;
+  look.frame = bench.Capture({start.start_x_m, start.start_y_m, start.start_yaw_rad},
+                             1.3407 * M_PI / 180.0, -13.9259 * M_PI / 180.0);
+  look.cloud = recognition::CloudFromFrame(look.frame.frame);
+
+  const RecognitionResult split = Recognise(look, /*merge=*/false);
+  const std::vector<int> parts = SegmentsOn(split, look.frame.labels, label, 50);
+  ASSERT_EQ(parts.size(), 2u) << "the view no longer splits the cup: choose another";
+  for (int id : parts) EXPECT_EQ(split.observation.objects[id - 1].best_match, "yellow_cup");
+
+  RecognizerParams strict;
+  strict.merge_evidence_tolerance = 0.0;
+  const Recognizer strict_recognizer(
+      strict, recognition::ReadObjectModels(errand::DefaultObjectModelsPath()));
+  const RecognitionResult kept = strict_recognizer.Recognize(
+      look.cloud, look.frame.frame.X_WC, look.frame.frame.rgb_intrinsics);
+  EXPECT_EQ(SegmentsOn(kept, look.frame.labels, label, 50).size(), 2u)
+      << "the whole cup now beats its body: the tolerance is no longer what joins them";
+
+  const RecognitionResult merged = Recognise(look, /*merge=*/true);
+  const std::vector<int> whole = SegmentsOn(merged, look.frame.labels, label, 50);
+  ASSERT_EQ(whole.size(), 1u);
+  const recognition::RecognizedObject& object = merged.objects[whole.front() - 1];
+  EXPECT_EQ(merged.observation.objects[whole.front() - 1].best_match, "yellow_cup");
+  EXPECT_GE(object.posteriors[object.best_model], 0.9);
+  // The whole cup's box is centred on the cup's axis (its base centre), within 1 cm.
+  const Eigen::Vector3d centre = merged.observation.objects[whole.front() - 1].center_W;
+  EXPECT_LT((centre.head<2>() - cup->X_WO.translation().head<2>()).norm(), 0.01);
+}
+
 // Every segment of the room's first look, with and without the merge, lies on one object.
 TEST(PartMergeTest, NoSegmentSpansTwoObjectsInTheRoom) {
   sim::TestBench bench(sim::LoadWorldConfig(kRoom), {});
