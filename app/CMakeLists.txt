@@ -1,6 +1,7 @@
 # The `cogrec` command line: one subcommand a file.
 add_executable(cogrec
   calibrate_command.cc
+  evaluate_command.cc
   main.cc
   recognize_command.cc
   render_command.cc

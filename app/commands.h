@@ -14,6 +14,7 @@ Action AddRenderCommand(CLI::App* parent);
 Action AddRecognizeCommand(CLI::App* parent);
 Action AddTrainCommand(CLI::App* parent);
 Action AddCalibrateCommand(CLI::App* parent);
+Action AddEvaluateCommand(CLI::App* parent);
 Action AddRunCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   CLI::App* train = app.add_subcommand(
       "train", "Render each catalogue object on the test bench and learn its object models");
   actions[train] = cogrec::app::AddTrainCommand(train);
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate",
+      "Render each catalogue object alone at given views and score how the models recognise it");
+  actions[evaluate] = cogrec::app::AddEvaluateCommand(evaluate);
   CLI::App* calibrate = app.add_subcommand(
       "calibrate",
       "Measure the search's detection table d(c, s) from recognition runs on rendered frames");

@@ -11,6 +11,9 @@ add_dependencies(train_cli_test cogrec)
 cogrec_add_test(NAME calibrate_cli_test SOURCES calibrate_cli_test.cc
   LIBS cogrec_search cogrec_errand LABELS slow)
 add_dependencies(calibrate_cli_test cogrec object_models)
+cogrec_add_test(NAME evaluate_cli_test SOURCES evaluate_cli_test.cc
+  LIBS cogrec_errand nlohmann_json::nlohmann_json LABELS slow)
+add_dependencies(evaluate_cli_test cogrec object_models)
 cogrec_add_test(NAME run_cli_test SOURCES run_cli_test.cc
   LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(run_cli_test cogrec object_models)

@@ -1,0 +1,171 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/atomic_output.h"
+#include "core/input_error.h"
+#include "recognition/feature_models.h"
+#include "sim/catalogue.h"
+#include "sim/world_config.h"
+#include "training/object_training.h"
+
+namespace cogrec::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateFlags {
+  std::string world = "worlds/homemate_room.yaml";
+  std::vector<std::string> objects;
+  std::string models;
+  std::vector<double> distances_m = training::EvaluationParams{}.distances_m;
+  int azimuths = training::EvaluationParams{}.azimuths;
+  double azimuth_offset_steps = training::EvaluationParams{}.azimuth_offset_steps;
+  std::vector<double> light_scales = training::EvaluationParams{}.light_scales;
+  unsigned seed = training::EvaluationParams{}.seed;
+  double min_posterior = 0.9;
+  bool geometric_only = false;
+  std::string context = "osmesa";
+  std::string json;
+};
+
+void WriteViews(const training::EvaluationReport& report, const EvaluateFlags& flags,
+                const std::string& path) {
+  nlohmann::json views = nlohmann::json::array();
+  for (const training::EvaluatedView& v : report.views) {
+    if (v.view.base_collides) continue;
+    views.push_back({{"object", v.view.object},
+                     {"distance_m", v.view.distance_m},
+                     {"azimuth_rad", v.view.azimuth_rad},
+                     {"light_scale", v.view.light_scale},
+                     {"best_match", v.best_match},
+                     {"best_posterior", v.best_posterior},
+                     {"true_posterior", v.true_posterior},
+                     {"correct", v.best_match == v.view.object &&
+                                     v.best_posterior >= flags.min_posterior}});
+  }
+  const nlohmann::json root = {{"models", flags.models},
+                               {"seed", flags.seed},
+                               {"min_posterior", flags.min_posterior},
+                               {"geometric_only", flags.geometric_only},
+                               {"views", views}};
+  WriteAtomically(path, OutputKind::kFile, [&](const fs::path& staging) {
+    std::ofstream out(staging);
+    out << root.dump(1) << '\n';
+    if (!out) throw InputError(path + ": --json: cannot be written");
+  });
+}
+
+int RunEvaluate(const EvaluateFlags& flags) {
+  training::EvaluationParams params;
+  params.distances_m = flags.distances_m;
+  params.azimuths = flags.azimuths;
+  params.azimuth_offset_steps = flags.azimuth_offset_steps;
+  params.light_scales = flags.light_scales;
+  params.seed = flags.seed;
+  params.geometric_only = flags.geometric_only;
+  params.context = sim::ParseGlContextKind(flags.context, "--context");
+  std::string error;
+  if (!params.IsValid(&error)) throw InputError(error);
+  if (!(flags.min_posterior >= 0.0 && flags.min_posterior <= 1.0)) {
+    throw InputError("--min-posterior: must be in [0, 1]");
+  }
+  if (!fs::exists(flags.models)) {
+    throw InputError(flags.models + ": --models: no such file (write one with `cogrec train`)");
+  }
+  const recognition::ObjectModelSet models = recognition::ReadObjectModels(flags.models);
+  const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
+  std::vector<std::string> objects = flags.objects;
+  if (objects.empty()) {
+    for (const auto& [name, entry] : sim::LoadCatalogue(world.catalogue_path).entries) {
+      objects.push_back(name);
+    }
+  }
+  const training::EvaluationReport report =
+      training::EvaluateRecognition(world, objects, models, params);
+
+  std::printf("%s", report.ConfusionMatrixText().c_str());
+  int correct = 0, rendered = 0;
+  for (const std::string& object : objects) {
+    correct += report.Correct(object, flags.min_posterior);
+    rendered += report.Rendered(object);
+    std::printf("%-14s %3d of %3d recognised as itself at posterior >= %g\n", object.c_str(),
+                report.Correct(object, flags.min_posterior), report.Rendered(object),
+                flags.min_posterior);
+  }
+  for (const training::EvaluatedView& v : report.views) {
+    if (v.view.base_collides ||
+        (v.best_match == v.view.object && v.best_posterior >= flags.min_posterior)) {
+      continue;
+    }
+    std::printf("  below: %s at %.2f m, azimuth %.1f deg, light %g -> %s, posterior of %s %.3f\n",
+                v.view.object.c_str(), v.view.distance_m, v.view.azimuth_rad * 180.0 / M_PI,
+                v.view.light_scale, v.best_match.empty() ? "(not segmented)" : v.best_match.c_str(),
+                v.view.object.c_str(), v.true_posterior);
+  }
+  if (!flags.json.empty()) WriteViews(report, flags, flags.json);
+  std::printf("%d of %d views at posterior >= %g (%.1f s)\n", correct, rendered,
+              flags.min_posterior, report.seconds);
+  return 0;
+}
+
+}  // namespace
+
+Action AddEvaluateCommand(CLI::App* evaluate) {
+  auto flags = std::make_shared<EvaluateFlags>();
+  evaluate->add_option("--world", flags->world,
+                       "World file whose room, first table, robot and lights frame the views")
+      ->capture_default_str();
+  evaluate->add_option("--objects", flags->objects,
+                       "Catalogue objects to render, comma-separated; default: every one")
+      ->delimiter(',');
+  evaluate->add_option("--models", flags->models, "Object models file from `cogrec train`")
+      ->required();
+  evaluate->add_option("--distances", flags->distances_m,
+                       "Horizontal distances from the table centre to the robot base [m], "
+                       "comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  evaluate->add_option("--azimuths", flags->azimuths,
+                       "Base positions evenly spaced around the table at each distance")
+      ->capture_default_str();
+  evaluate->add_option("--offset", flags->azimuth_offset_steps,
+                       "Azimuths shifted by this fraction of a step, in [0, 1), so that they "
+                       "fall between training views")
+      ->capture_default_str();
+  evaluate->add_option("--lights", flags->light_scales,
+                       "Factors on the world's light intensities and ambient level, "
+                       "comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  evaluate->add_option("--seed", flags->seed,
+                       "Seed for physics placement and sensor noise (training uses 1)")
+      ->capture_default_str();
+  evaluate->add_option("--min-posterior", flags->min_posterior,
+                       "A view counts when its best match is the object with at least this "
+                       "posterior")
+      ->capture_default_str();
+  evaluate->add_flag("--geometric-only", flags->geometric_only,
+                     "Fuse only the nine geometric rows (colour and SIFT set to 0.5)");
+  evaluate->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
+      ->capture_default_str();
+  evaluate->add_option("--json", flags->json,
+                       "Also write every scored view to this JSON file (written whole or not at "
+                       "all)");
+  evaluate->footer(
+      "Renders each object alone on the table as `cogrec train` does, at the views given, and "
+      "recognises each look with the models: prints the confusion matrix (true object x best "
+      "match), per object the views recognised as itself at --min-posterior, and every view "
+      "below it. The tuning views of docs/recognition.md are --seed 3 --azimuths 7 --offset 0.3 "
+      "and --seed 4 --azimuths 9 --offset 0.6, both with --distances 1.0,1.2,1.5 --lights 1,0.25.");
+  return [flags] { return RunEvaluate(*flags); };
+}
+
+}  // namespace cogrec::app
