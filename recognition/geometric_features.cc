@@ -121,6 +121,14 @@ bool GeometricFeatureParams::IsValid(std::string* error) const {
   return true;
 }
 
+double RankedTop(std::vector<double> heights, int rank) {
+  std::erase_if(heights, [](double h) { return !std::isfinite(h); });
+  if (heights.empty() || rank < 1) return 0.0;
+  const auto k = std::min<std::size_t>(static_cast<std::size_t>(rank), heights.size()) - 1;
+  std::nth_element(heights.begin(), heights.begin() + k, heights.end(), std::greater<>());
+  return heights[k];
+}
+
 GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cells_P,
                                            double cell_size_m,
                                            const GeometricFeatureParams& params) {
@@ -135,9 +143,7 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
   std::vector<double> heights;
   heights.reserve(cells_P.size());
   for (const Eigen::Vector3d& p : cells_P) heights.push_back(p.z());
-  const auto rank = std::min<std::size_t>(params.top_cell_rank, heights.size());
-  std::nth_element(heights.begin(), heights.begin() + (rank - 1), heights.end(), std::greater<>());
-  const double top_z = heights[rank - 1];
+  const double top_z = RankedTop(std::move(heights), params.top_cell_rank);
   f.height_m = top_z;
 
   Polygon top_xy, middle_xy, all_xy;

@@ -3,6 +3,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -17,7 +18,8 @@ namespace cogrec::recognition {
 //
 // Each cell stands for the mean of the points in it (Cell::mean_C). Definitions, with s the cell
 // size and "footprint" a set of cells projected on the plane:
-// - top: the height of the top_cell_rank-th highest cell;
+// - top: the height of the top_cell_rank-th highest cell (the lowest when there are fewer; see
+//   RankedTop);
 // - top layer: cells whose height is at least the top less top_layer_cells * s;
 // - middle layer: cells whose height is within middle_layer_cells * s of half the object height;
 // - a layer's hull: the 2D convex hull of its cells' (x, y). Cell means on a straight edge that
@@ -82,5 +84,9 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
 GeometricFeatures ComputeGeometricFeatures(const Octree& octree, const ObjectSegment& segment,
                                            const Context& context,
                                            const GeometricFeatureParams& params = {});
+
+// The top as GeometricFeatureParams::top_cell_rank defines it: the rank-th highest of the finite
+// heights (1 = the highest; the lowest when there are fewer than rank); 0 when there are none.
+double RankedTop(std::vector<double> heights, int rank);
 
 }  // namespace cogrec::recognition

@@ -120,7 +120,7 @@ SegmentOcclusion FindOcclusionBoundary(const OrganizedCloud& cloud,
 // The features whose likelihoods occlusion moves toward 0.5: the nine geometric numbers of the
 // paper's Table 1, then the photometric groups.
 enum class Feature {
-  kHeight = 0,         // top cell to context
+  kHeight = 0,         // top to context
   kTopArea,            // top-layer convex hull area
   kCircleSurface,      // share of cells outside the fitted circle
   kTopWidth,           // top shape

@@ -30,10 +30,10 @@ struct RecognizerParams {
   // kind, do not pass, since their union measures like neither.
   bool merge_parts_of_one_object = true;
   // ln 10: a union within a factor 10 of the better part's ratio. The yellow cup seen into from
-  // the cup_in_plain_view start splits into its body (evidence 14.2) and its inside (0.8); the
-  // whole cup has 12.8, all three sure of the cup, and with no tolerance the body alone stood for
-  // the cup 2 cm off its centre. 1, ln 10 and 5 gave the same results on the tests and on the
-  // tuning views (docs/recognition.md).
+  // the cup_in_plain_view start splits into its body (evidence 13.4) and its inside (0.8); the
+  // whole cup has 12.7, all three sure of the cup, and with no tolerance the body alone stood for
+  // the cup 2 cm off its centre. 1, ln 10 and 5 all join it, and gave the same tuning views and
+  // scenarios (docs/recognition.md).
   double merge_evidence_tolerance = 2.302585092994046;
 
   // False, with a message naming the field and the rule, when a value is out of range.

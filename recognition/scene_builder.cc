@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_set>
+#include <vector>
+
+#include "recognition/geometric_features.h"
 
 namespace cogrec::recognition {
 namespace {
@@ -97,12 +100,15 @@ ObjectBox FitObjectBox(const Octree& octree, const Context& context, const Objec
                        const RigidTransform& X_WC) {
   std::vector<Eigen::Vector2d> xy_W;
   xy_W.reserve(segment.cells.size());
-  double top = 0.0;
+  std::vector<double> heights;
+  heights.reserve(segment.cells.size());
   for (int c : segment.cells) {
     const Eigen::Vector3d p_C = octree.cell(c).mean_C.cast<double>();
     xy_W.push_back((X_WC * p_C).head<2>());
-    top = std::max(top, context.HeightOf(p_C));
+    heights.push_back(context.HeightOf(p_C));
   }
+  // The top as the geometric features take it, so that a stray cell above a rim does not set it.
+  const double top = std::max(0.0, RankedTop(std::move(heights), GeometricFeatureParams{}.top_cell_rank));
   const Rectangle rectangle = MinAreaRectangle(xy_W);
   const Eigen::Vector3d n_W = X_WC.linear() * context.normal_C;
   const double d_W = context.offset_m - n_W.dot(X_WC.translation());

@@ -27,12 +27,13 @@ struct ObjectBox {
   Eigen::Vector3d center_W = Eigen::Vector3d::Zero();
   double width_m = 0.0;   // along yaw_rad
   double depth_m = 0.0;   // across it
-  double height_m = 0.0;  // from the context's plane to the top cell
+  double height_m = 0.0;  // from the context's plane to the top (RankedTop of its cells)
   double yaw_rad = 0.0;   // of the width axis from W's x, in [-pi/4, pi/4)
 };
 
 // Width, depth and yaw from the minimum-area rectangle of the segment's cell means projected on
-// W's xy plane; height from the context's plane to the highest cell mean; the centre is the
+// W's xy plane; height from the context's plane to the top as the geometric features take it
+// (the third-highest cell mean, RankedTop); the centre is the
 // rectangle's centre, half the height above the plane. W's z must be (near) the context's up.
 ObjectBox FitObjectBox(const Octree& octree, const Context& context, const ObjectSegment& segment,
                        const RigidTransform& X_WC);

@@ -44,7 +44,8 @@ bool Joinable(const Cell& a, const Cell& b, const SegmentationParams& params,
   // merge instead.
   if (a.normal_C.isZero() || b.normal_C.isZero()) return false;
   const double cos_angle = a.normal_C.dot(b.normal_C);
-  const bool convex = (a.normal_C - b.normal_C).dot(step) > 0.0f;
+  const Eigen::Vector3f turn = a.normal_C - b.normal_C;
+  const bool convex = turn.dot(step) > params.min_convex_alignment * turn.norm() * length;
   return cos_angle >= (convex ? cos_convex : cos_concave);
 }
 
@@ -105,6 +106,9 @@ bool SegmentationParams::IsValid(std::string* error) const {
   }
   if (!(max_convex_angle_rad > 0.0 && max_convex_angle_rad <= 3.15)) {
     return fail("max_convex_angle_rad: must be in (0, pi]");
+  }
+  if (!(min_convex_alignment >= 0.0 && min_convex_alignment < 1.0)) {
+    return fail("min_convex_alignment: must be in [0, 1)");
   }
   if (!(min_step_to_ray_angle_rad >= 0.0 && min_step_to_ray_angle_rad < 1.5)) {
     return fail("min_step_to_ray_angle_rad: must be in [0, 1.5)");

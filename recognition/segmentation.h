@@ -29,6 +29,14 @@ struct SegmentationParams {
   double min_crease_rise_rad = 15.0 * 3.14159265358979 / 180.0;
   // Convex folds sharper than this are a boundary too; a box's own edges fold by 90 degrees [rad].
   double max_convex_angle_rad = 150.0 * 3.14159265358979 / 180.0;
+  // A fold counts as convex (and so passes up to max_convex_angle_rad) only when the difference
+  // of the two normals points along the step between the cells: (n_a - n_b) . step >= this
+  // |n_a - n_b| |step|, a cosine. Cells in a concave fold hold both faces' points, their normals
+  // are blended and their means sit off the faces, so that a diagonal pair across the fold can
+  // lean convex by a little: with 0 such a pair joined two flush boxes. 0.4 left them joined; 0.5
+  // and 0.6 split them with mOSD (33 of 35, 0.27 extra a scene) and the 528 tuning views (495)
+  // unchanged; 0.8 added extra segments on mOSD (0.33 a scene).
+  double min_convex_alignment = 0.6;
   // A step between neighbouring cells that runs closer to the line of sight than this angle is a
   // depth discontinuity (one surface seen behind another), not a surface [rad].
   double min_step_to_ray_angle_rad = 10.0 * 3.14159265358979 / 180.0;

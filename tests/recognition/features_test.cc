@@ -137,21 +137,30 @@ TEST(GeometricFeaturesTest, Cylinder66x122) {
 }
 
 // A flying pixel or two above a rim (the Kinect's mixed depths at an edge) must not set the top:
-// with the highest cell as the top, the top layer would keep only the cells within 1 cm of the
-// stray one and read a full can's top as a ring.
+// with the highest cell as the top, the top layer keeps only the cells within 1 cm of the stray
+// one (on the rendered red can, half its lid, which then read as a ring).
 TEST(GeometricFeaturesTest, TwoStrayCellsAboveTheTopDoNotMoveIt) {
   const double d = 0.066, h = 0.122;
   std::vector<Eigen::Vector3d> cells = CellsOf(CylinderSurface(d, h, {0.0, 0.0}));
   const GeometricFeatures clean = ComputeGeometricFeatures(cells, kCell);
-  cells.push_back({0.03, 0.0, h + 0.007});
-  cells.push_back({-0.01, 0.03, h + 0.009});
+  cells.push_back({0.03, 0.0, h + 0.012});
+  cells.push_back({-0.01, 0.03, h + 0.014});
   const GeometricFeatures f = ComputeGeometricFeatures(cells, kCell);
-  ExpectLength(f.height_m, h, "height");
+  EXPECT_NEAR(f.height_m, clean.height_m, 1e-9);
   ExpectWithin5Percent(f.top_area_m2, clean.top_area_m2, "top area");
   EXPECT_LT(f.concave_index, 0.05);
-  // Taking the highest cell instead reads the stray one as the top.
+  // Taking the highest cell instead reads the stray one as the top, and the lid drops out of the
+  // top layer.
   const GeometricFeatures highest = ComputeGeometricFeatures(cells, kCell, {.top_cell_rank = 1});
-  EXPECT_NEAR(highest.height_m, h + 0.009, 1e-9);
+  EXPECT_NEAR(highest.height_m, h + 0.014, 1e-9);
+  EXPECT_LT(highest.top_area_m2, 0.1 * clean.top_area_m2);
+}
+
+TEST(GeometricFeaturesTest, RankedTopSkipsNonFiniteHeightsAndFallsToTheLowest) {
+  EXPECT_EQ(RankedTop({0.10, 0.30, 0.20, 0.25}, 3), 0.20);
+  EXPECT_EQ(RankedTop({0.10, 0.30}, 3), 0.10);
+  EXPECT_EQ(RankedTop({0.10, std::nan(""), 0.30, INFINITY}, 2), 0.10);
+  EXPECT_EQ(RankedTop({}, 3), 0.0);
 }
 
 TEST(GeometricFeaturesTest, RingTopIsConcave) {
@@ -173,7 +182,8 @@ TEST(GeometricFeaturesTest, EmptyAndBadInput) {
   EXPECT_THROW(ComputeGeometricFeatures(one, kCell, {.top_layer_cells = -1.0}), InputError);
   EXPECT_THROW(ComputeGeometricFeatures(one, kCell, {.top_cell_rank = 0}), InputError);
   // Fewer cells than the rank: the lowest is the top.
-  EXPECT_EQ(ComputeGeometricFeatures(one, kCell).height_m, 0.05);
+  const std::vector<Eigen::Vector3d> two{{0.0, 0.0, 0.05}, {0.01, 0.0, 0.08}};
+  EXPECT_EQ(ComputeGeometricFeatures(two, kCell).height_m, 0.05);
 }
 
 // Angle between two hues, wrapping at 2 pi [rad].

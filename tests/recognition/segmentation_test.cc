@@ -33,19 +33,28 @@ double BestIou(const std::vector<ContextSegments>& result, const std::vector<int
   return best;
 }
 
-// A tall box and a lower box, standing out in front of it, touching along x = 0: two segments.
-void ExpectTwoTouchingBoxes(bool with_pose) {
+// A tall box and a lower box, standing out in front of it, touching along x = 0.
+testing::SyntheticScene TwoTouchingBoxes() {
   const std::vector<testing::RayCastBox> boxes = {
       testing::AxisBox({-0.12, -0.05, 0.0}, {0.0, 0.05, 0.15}, {200, 40, 40}),
       testing::AxisBox({0.0, -0.07, 0.0}, {0.10, 0.03, 0.08}, {40, 40, 200}),
   };
-  const testing::SyntheticScene scene = testing::RayCast(
-      boxes, Eigen::Vector3d(0.3, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05), 0.5, 0);
-  // The concave-crease test at its default 15 deg, on depth that is exact (ray cast) and so
-  // resolves the crease at any range: a sensor with no depth quantisation to speak of.
+  return testing::RayCast(boxes, Eigen::Vector3d(0.3, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05),
+                          0.5, 0);
+}
+
+// The concave-crease test at its default 15 deg, on depth that is exact (ray cast) and so
+// resolves the crease at any range: a sensor with no depth quantisation to speak of.
+FrontEndParams ExactDepthParams() {
   FrontEndParams params = testing::TableAtZeroFrontEnd();
-  ASSERT_NEAR(params.segmentation.min_crease_rise_rad, 15.0 * M_PI / 180.0, 1e-12);
   params.sensor.disparity_subpixels = 1e6;
+  return params;
+}
+
+void ExpectTwoTouchingBoxes(bool with_pose) {
+  const testing::SyntheticScene scene = TwoTouchingBoxes();
+  const FrontEndParams params = ExactDepthParams();
+  ASSERT_NEAR(params.segmentation.min_crease_rise_rad, 15.0 * M_PI / 180.0, 1e-12);
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, with_pose ? std::optional(scene.X_WC) : std::nullopt,
                   CameraIntrinsics{}, params);
@@ -61,9 +70,22 @@ void ExpectTwoTouchingBoxes(bool with_pose) {
 
 TEST(TwoTouchingBoxes, GiveTwoSegmentsWithPose) { ExpectTwoTouchingBoxes(true); }
 
-// Known shortfall: without the pose the two boxes still come out as one segment (IoU 0.60 and
-// 0.37 with min_crease_rise_rad at 8 to 25 degrees); enable once the crease test separates them.
-TEST(TwoTouchingBoxes, DISABLED_GiveTwoSegmentsWithoutPose) { ExpectTwoTouchingBoxes(false); }
+// Without the pose (the plane frame from RANSAC alone) the two boxes were one segment (IoU 0.60
+// and 0.37): one diagonal cell pair across the fold, 39 degrees apart, passed as convex. With
+// SegmentationParams::min_convex_alignment it is concave, and a boundary.
+TEST(TwoTouchingBoxes, GiveTwoSegmentsWithoutPose) { ExpectTwoTouchingBoxes(false); }
+
+// With the former rule (any fold whose normals part along the step is convex) the boxes are one
+// segment without the pose: the alignment is what separates them.
+TEST(TwoTouchingBoxes, JoinWithoutTheConvexAlignment) {
+  const testing::SyntheticScene scene = TwoTouchingBoxes();
+  FrontEndParams params = ExactDepthParams();
+  params.segmentation.min_convex_alignment = 0.0;
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 1u);
+}
 
 TEST(JoinSegments, UnitesCellsPixelsAndPointsAndKeepsTheSmallerId) {
   ObjectSegment a, b;
@@ -85,6 +107,10 @@ TEST(SegmentOctree, RejectsInvalidParams) {
   std::string error;
   EXPECT_FALSE(params.IsValid(&error));
   EXPECT_EQ(error, "min_segment_points: must be at least 1");
+  params = {};
+  params.min_convex_alignment = 1.0;
+  EXPECT_FALSE(params.IsValid(&error));
+  EXPECT_EQ(error, "min_convex_alignment: must be in [0, 1)");
 }
 
 }  // namespace
