@@ -80,6 +80,12 @@ int RunEvaluate(const EvaluateFlags& flags) {
   if (!fs::exists(flags.models)) {
     throw InputError(flags.models + ": --models: no such file (write one with `cogrec train`)");
   }
+  if (!flags.json.empty()) {
+    const fs::path parent = fs::absolute(flags.json).parent_path();
+    if (!fs::is_directory(parent)) {
+      throw InputError(flags.json + ": --json: folder " + parent.string() + " does not exist");
+    }
+  }
   const recognition::ObjectModelSet models = recognition::ReadObjectModels(flags.models);
   const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
   std::vector<std::string> objects = flags.objects;
@@ -90,6 +96,7 @@ int RunEvaluate(const EvaluateFlags& flags) {
   }
   const training::EvaluationReport report =
       training::EvaluateRecognition(world, objects, models, params);
+  if (!flags.json.empty()) WriteViews(report, flags, flags.json);
 
   std::printf("%s", report.ConfusionMatrixText().c_str());
   int correct = 0, rendered = 0;
@@ -110,7 +117,6 @@ int RunEvaluate(const EvaluateFlags& flags) {
                 v.view.light_scale, v.best_match.empty() ? "(not segmented)" : v.best_match.c_str(),
                 v.view.object.c_str(), v.true_posterior);
   }
-  if (!flags.json.empty()) WriteViews(report, flags, flags.json);
   std::printf("%d of %d views at posterior >= %g (%.1f s)\n", correct, rendered,
               flags.min_posterior, report.seconds);
   return 0;

@@ -1,5 +1,5 @@
-// `cogrec evaluate` end to end: the confusion matrix and counts it prints agree with the views
-// it writes, and bad flags give one-line errors.
+// `cogrec evaluate` end to end: the total it prints agrees with the views it writes, and bad
+// flags give one-line errors before anything is rendered.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +75,14 @@ TEST_F(EvaluateCliTest, BadFlagsAreOneLineErrors) {
   ExpectOneLineError("--models no_such_models.json", "no_such_models.json: --models: no such file");
   ExpectOneLineError("--models " + models_ + " --objects teapot", "teapot");
   ExpectOneLineError("--models " + models_ + " --distances -1", "distances_m");
+  // Checked before any rendering, so that no report is printed without its file.
+  const RunResult run =
+      RunCogrec("evaluate --models " + models_ + " --json /no/such/folder/views.json");
+  EXPECT_NE(run.status, 0);
+  EXPECT_NE(run.stderr_text.find("--json: folder /no/such/folder does not exist"),
+            std::string::npos)
+      << run.stderr_text;
+  EXPECT_TRUE(run.stdout_text.empty()) << run.stdout_text;
 }
 
 }  // namespace
