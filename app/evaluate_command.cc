@@ -48,8 +48,7 @@ void WriteViews(const training::EvaluationReport& report, const EvaluateFlags& f
                      {"best_match", v.best_match},
                      {"best_posterior", v.best_posterior},
                      {"true_posterior", v.true_posterior},
-                     {"correct", v.best_match == v.view.object &&
-                                     v.best_posterior >= flags.min_posterior}});
+                     {"correct", v.RecognisedAsItself(flags.min_posterior)}});
   }
   const nlohmann::json root = {{"models", flags.models},
                                {"seed", flags.seed},
@@ -73,7 +72,12 @@ int RunEvaluate(const EvaluateFlags& flags) {
   params.geometric_only = flags.geometric_only;
   params.context = sim::ParseGlContextKind(flags.context, "--context");
   std::string error;
-  if (!params.IsValid(&error)) throw InputError(error);
+  if (!params.IsValid(&error)) {
+    throw InputError(InFlagTerms(error, {{"EvaluationParams.distances_m", "--distances"},
+                                         {"EvaluationParams.azimuths", "--azimuths"},
+                                         {"EvaluationParams.light_scales", "--lights"},
+                                         {"EvaluationParams.azimuth_offset_steps", "--offset"}}));
+  }
   if (!(flags.min_posterior >= 0.0 && flags.min_posterior <= 1.0)) {
     throw InputError("--min-posterior: must be in [0, 1]");
   }
@@ -108,10 +112,7 @@ int RunEvaluate(const EvaluateFlags& flags) {
                 flags.min_posterior);
   }
   for (const training::EvaluatedView& v : report.views) {
-    if (v.view.base_collides ||
-        (v.best_match == v.view.object && v.best_posterior >= flags.min_posterior)) {
-      continue;
-    }
+    if (v.view.base_collides || v.RecognisedAsItself(flags.min_posterior)) continue;
     std::printf("  below: %s at %.2f m, azimuth %.1f deg, light %g -> %s, posterior of %s %.3f\n",
                 v.view.object.c_str(), v.view.distance_m, v.view.azimuth_rad * 180.0 / M_PI,
                 v.view.light_scale, v.best_match.empty() ? "(not segmented)" : v.best_match.c_str(),

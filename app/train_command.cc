@@ -36,7 +36,11 @@ int RunTrain(const TrainFlags& flags) {
   params.seed = flags.seed;
   params.context = sim::ParseGlContextKind(flags.context, "--context");
   std::string error;
-  if (!params.IsValid(&error)) throw InputError(error);
+  if (!params.IsValid(&error)) {
+    throw InputError(InFlagTerms(error, {{"TrainingParams.distances_m", "--distances"},
+                                         {"TrainingParams.azimuths", "--azimuths"},
+                                         {"TrainingParams.light_scales", "--lights"}}));
+  }
 
   const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
   std::vector<std::string> objects = flags.objects;

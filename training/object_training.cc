@@ -259,8 +259,7 @@ std::string EvaluationReport::ConfusionMatrixText() const {
 
 int EvaluationReport::Correct(const std::string& object, double min_posterior) const {
   return static_cast<int>(std::count_if(views.begin(), views.end(), [&](const EvaluatedView& v) {
-    return v.view.object == object && !v.view.base_collides && v.best_match == object &&
-           v.best_posterior >= min_posterior;
+    return v.view.object == object && v.RecognisedAsItself(min_posterior);
   }));
 }
 

@@ -93,6 +93,11 @@ struct EvaluatedView {
   double true_posterior = 0.0;   // posterior of the model of the object itself
   // What the posteriors came from (empty when not segmented): P(M_k | c = o_i) per feature row.
   recognition::FeatureLikelihoods likelihoods;
+
+  // Rendered, and best-matched by the object itself with at least min_posterior.
+  bool RecognisedAsItself(double min_posterior) const {
+    return !view.base_collides && best_match == view.object && best_posterior >= min_posterior;
+  }
 };
 
 struct EvaluationReport {

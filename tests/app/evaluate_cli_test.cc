@@ -70,11 +70,11 @@ TEST_F(EvaluateCliTest, PrintsTheConfusionMatrixAndWritesEveryView) {
 }
 
 TEST_F(EvaluateCliTest, BadFlagsAreOneLineErrors) {
-  ExpectOneLineError("--models " + models_ + " --offset 1.5", "azimuth_offset_steps");
+  ExpectOneLineError("--models " + models_ + " --offset 1.5", "--offset: must be in [0, 1)");
   ExpectOneLineError("--models " + models_ + " --min-posterior 2", "--min-posterior");
   ExpectOneLineError("--models no_such_models.json", "no_such_models.json: --models: no such file");
   ExpectOneLineError("--models " + models_ + " --objects teapot", "teapot");
-  ExpectOneLineError("--models " + models_ + " --distances -1", "distances_m");
+  ExpectOneLineError("--models " + models_ + " --distances -1", "--distances: must be positive");
   // Checked before any rendering, so that no report is printed without its file.
   const RunResult run =
       RunCogrec("evaluate --models " + models_ + " --json /no/such/folder/views.json");

@@ -60,9 +60,9 @@ TEST_F(TrainCliTest, WritesAModelsFileTheRecognizerLoads) {
 }
 
 TEST_F(TrainCliTest, BadInputIsOneClearLine) {
-  ExpectOneLineError("--lights -1", "light_scales: must be positive");
+  ExpectOneLineError("--lights -1", "--lights: must be positive");
   ExpectOneLineError("--objects yellow_cup,no_such_thing", "no_such_thing");
-  ExpectOneLineError("--azimuths 0", "azimuths: must be at least 1");
+  ExpectOneLineError("--azimuths 0", "--azimuths: must be at least 1");
   ExpectOneLineError("--context vulkan", "--context: unknown GL context 'vulkan'");
   ExpectOneLineError("--world worlds/no_such_world.yaml", "no_such_world.yaml");
   ExpectOneLineError("--frobnicate", "--frobnicate");
