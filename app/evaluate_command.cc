@@ -105,11 +105,12 @@ int RunEvaluate(const EvaluateFlags& flags) {
   std::printf("%s", report.ConfusionMatrixText().c_str());
   int correct = 0, rendered = 0;
   for (const std::string& object : objects) {
-    correct += report.Correct(object, flags.min_posterior);
-    rendered += report.Rendered(object);
+    const int object_correct = report.Correct(object, flags.min_posterior);
+    const int object_rendered = report.Rendered(object);
+    correct += object_correct;
+    rendered += object_rendered;
     std::printf("%-14s %3d of %3d recognised as itself at posterior >= %g\n", object.c_str(),
-                report.Correct(object, flags.min_posterior), report.Rendered(object),
-                flags.min_posterior);
+                object_correct, object_rendered, flags.min_posterior);
   }
   for (const training::EvaluatedView& v : report.views) {
     if (v.view.base_collides || v.RecognisedAsItself(flags.min_posterior)) continue;

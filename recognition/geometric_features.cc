@@ -129,6 +129,16 @@ double RankedTop(std::vector<double> heights, int rank) {
   return heights[k];
 }
 
+double SegmentTopHeight(const Octree& octree, const ObjectSegment& segment,
+                        const Context& context, int rank) {
+  std::vector<double> heights;
+  heights.reserve(segment.cells.size());
+  for (int c : segment.cells) {
+    heights.push_back(context.HeightOf(octree.cell(c).mean_C.cast<double>()));
+  }
+  return std::max(0.0, RankedTop(std::move(heights), rank));
+}
+
 GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cells_P,
                                            double cell_size_m,
                                            const GeometricFeatureParams& params) {

@@ -89,4 +89,10 @@ GeometricFeatures ComputeGeometricFeatures(const Octree& octree, const ObjectSeg
 // heights (1 = the highest; the lowest when there are fewer than rank); 0 when there are none.
 double RankedTop(std::vector<double> heights, int rank);
 
+// The segment's top above its context as the geometric features take it (RankedTop of its cell
+// means' heights), at least 0: for the occlusion layers and the reported box.
+double SegmentTopHeight(const Octree& octree, const ObjectSegment& segment,
+                        const Context& context,
+                        int rank = GeometricFeatureParams{}.top_cell_rank);
+
 }  // namespace cogrec::recognition

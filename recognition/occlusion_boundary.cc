@@ -122,10 +122,7 @@ SegmentOcclusion FindOcclusionBoundary(const OrganizedCloud& cloud,
   for (int i : segment.pixels) owner[i] = segment.id;
 
   // The top as the geometric features take it, so that a stray cell above a rim does not set it.
-  std::vector<double> heights;
-  heights.reserve(segment.cells.size());
-  for (int c : segment.cells) heights.push_back(context.HeightOf(octree.cell(c).mean_C.cast<double>()));
-  const double top_height = std::max(0.0, RankedTop(std::move(heights), GeometricFeatureParams{}.top_cell_rank));
+  const double top_height = SegmentTopHeight(octree, segment, context);
 
   std::vector<CellEvidence> evidence(segment.cells.size());
   std::vector<int> slot_of(octree.cell_count(), -1);

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_set>
-#include <vector>
 
 #include "recognition/geometric_features.h"
 
@@ -100,15 +99,11 @@ ObjectBox FitObjectBox(const Octree& octree, const Context& context, const Objec
                        const RigidTransform& X_WC) {
   std::vector<Eigen::Vector2d> xy_W;
   xy_W.reserve(segment.cells.size());
-  std::vector<double> heights;
-  heights.reserve(segment.cells.size());
   for (int c : segment.cells) {
-    const Eigen::Vector3d p_C = octree.cell(c).mean_C.cast<double>();
-    xy_W.push_back((X_WC * p_C).head<2>());
-    heights.push_back(context.HeightOf(p_C));
+    xy_W.push_back((X_WC * octree.cell(c).mean_C.cast<double>()).head<2>());
   }
   // The top as the geometric features take it, so that a stray cell above a rim does not set it.
-  const double top = std::max(0.0, RankedTop(std::move(heights), GeometricFeatureParams{}.top_cell_rank));
+  const double top = SegmentTopHeight(octree, segment, context);
   const Rectangle rectangle = MinAreaRectangle(xy_W);
   const Eigen::Vector3d n_W = X_WC.linear() * context.normal_C;
   const double d_W = context.offset_m - n_W.dot(X_WC.translation());
