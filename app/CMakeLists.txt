@@ -2,6 +2,7 @@
 add_executable(cogrec
   calibrate_command.cc
   evaluate_command.cc
+  evaluate_segmentation_command.cc
   main.cc
   recognize_command.cc
   render_command.cc

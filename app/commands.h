@@ -29,6 +29,7 @@ Action AddRecognizeCommand(CLI::App* parent);
 Action AddTrainCommand(CLI::App* parent);
 Action AddCalibrateCommand(CLI::App* parent);
 Action AddEvaluateCommand(CLI::App* parent);
+Action AddEvaluateSegmentationCommand(CLI::App* parent);
 Action AddRunCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

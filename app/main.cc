@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
       "evaluate",
       "Render each catalogue object alone at given views and score how the models recognise it");
   actions[evaluate] = cogrec::app::AddEvaluateCommand(evaluate);
+  CLI::App* evaluate_segmentation = app.add_subcommand(
+      "evaluate-segmentation",
+      "Score the segmentation against ground truth (real mOSD scenes), per kind of scene");
+  actions[evaluate_segmentation] =
+      cogrec::app::AddEvaluateSegmentationCommand(evaluate_segmentation);
   CLI::App* calibrate = app.add_subcommand(
       "calibrate",
       "Measure the search's detection table d(c, s) from recognition runs on rendered frames");

@@ -22,6 +22,8 @@ add_library(cogrec_recognition
   scene_builder.cc
   octree.cc
   segmentation.cc
+  segmentation_score.cc
+  mosd.cc
 )
 target_link_libraries(cogrec_recognition PUBLIC cogrec_core PRIVATE ${PCL_LIBRARIES})
 target_include_directories(cogrec_recognition SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -65,25 +66,33 @@ Plane FitLevelPlane(const std::vector<Eigen::Vector3d>& points, const std::vecto
   return plane;
 }
 
-// Share of the points whose local surface normal (from their right and lower neighbours
-// `step_px` away in the organized cloud) lies within kMaxPointTiltRad of n. A table top's points
-// face up; a band of wall inside a level plane's inlier band at long range faces sideways.
+// Whether the local surface normal at pixel i (from its right and lower neighbours `step_px`
+// away in the organized cloud) lies within kMaxPointTiltRad of n; nullopt where it cannot be
+// measured. A table top's points face up; a band of wall inside a level plane's inlier band at
+// long range faces sideways.
+std::optional<bool> IsLevelAt(const OrganizedCloud& cloud, int i, const Eigen::Vector3d& n,
+                              int step_px) {
+  const int u = i % cloud.width, v = i / cloud.width;
+  if (u + step_px >= cloud.width || v + step_px >= cloud.height) return std::nullopt;
+  const int right = i + step_px, down = i + step_px * cloud.width;
+  if (!cloud.IsValid(right) || !cloud.IsValid(down)) return std::nullopt;
+  const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
+  const Eigen::Vector3d normal =
+      (cloud.p_C[right].cast<double>() - p).cross(cloud.p_C[down].cast<double>() - p);
+  const double norm = normal.norm();
+  if (norm < 1e-12) return std::nullopt;
+  return std::abs(normal.dot(n)) / norm >= std::cos(kMaxPointTiltRad);
+}
+
+// Share of the points that are level (IsLevelAt) among those where it can be measured.
 double LevelPointShare(const OrganizedCloud& cloud, const std::vector<int>& pixels,
                        const Eigen::Vector3d& n, int step_px) {
-  const double cos_max = std::cos(kMaxPointTiltRad);
   int measured = 0, level = 0;
   for (int i : pixels) {
-    const int u = i % cloud.width, v = i / cloud.width;
-    if (u + step_px >= cloud.width || v + step_px >= cloud.height) continue;
-    const int right = i + step_px, down = i + step_px * cloud.width;
-    if (!cloud.IsValid(right) || !cloud.IsValid(down)) continue;
-    const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
-    const Eigen::Vector3d normal =
-        (cloud.p_C[right].cast<double>() - p).cross(cloud.p_C[down].cast<double>() - p);
-    const double norm = normal.norm();
-    if (norm < 1e-12) continue;
+    const std::optional<bool> is_level = IsLevelAt(cloud, i, n, step_px);
+    if (!is_level) continue;
     ++measured;
-    if (std::abs(normal.dot(n)) / norm >= cos_max) ++level;
+    level += *is_level;
   }
   return measured == 0 ? 0.0 : static_cast<double>(level) / measured;
 }
@@ -109,6 +118,218 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
   }
   hull.resize(k - 1);
   return hull;
+}
+
+// The frame sampled every `stride` pixels of every `stride`-th row: grid cell -> sample index,
+// -1 where the pixel has no reading or, with the pose known, cannot lie on a supporting surface.
+struct SampleGrid {
+  int stride = 1, width = 0, height = 0, image_width = 0;
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<int> sample_pixel;
+  std::vector<int> cell_sample;
+
+  int CellOfPixel(int i) const {
+    return ((i / image_width) / stride) * width + (i % image_width) / stride;
+  }
+  int PixelOfCell(int g) const { return (g / width) * stride * image_width + (g % width) * stride; }
+};
+
+SampleGrid SampleFrame(const OrganizedCloud& cloud, const std::optional<RigidTransform>& X_WC,
+                       const ContextParams& params) {
+  SampleGrid g;
+  g.stride = params.sample_stride_px;
+  g.width = (cloud.width + g.stride - 1) / g.stride;
+  g.height = (cloud.height + g.stride - 1) / g.stride;
+  g.image_width = cloud.width;
+  g.cell_sample.assign(static_cast<std::size_t>(g.width) * g.height, -1);
+  // With the pose known, points below min_height_m or too close under the camera's height to be
+  // looked down on are left out, so that the share of inliers counts among the points that could.
+  const double top_m = X_WC ? X_WC->translation().z() - kMinCameraClearanceM : 0.0;
+  for (int cell = 0; cell < g.width * g.height; ++cell) {
+    const int i = g.PixelOfCell(cell);
+    if (!cloud.IsValid(i)) continue;
+    if (X_WC) {
+      const double z_W = (*X_WC * cloud.p_C[i].cast<double>()).z();
+      const double band = BandM(params, cloud.p_C[i].z());
+      if (z_W < params.min_height_m - band || z_W > top_m + band) continue;
+    }
+    g.cell_sample[cell] = static_cast<int>(g.samples.size());
+    g.samples.push_back(cloud.p_C[i].cast<double>());
+    g.sample_pixel.push_back(i);
+  }
+  return g;
+}
+
+// Flood fill over the grid's 8-neighbours from the seed cells through the cells `passable` lets
+// through; returns the cells reached.
+template <typename Passable>
+std::vector<int> FloodFill(const SampleGrid& g, const std::vector<int>& seeds,
+                           const Passable& passable) {
+  std::vector<char> reached(g.cell_sample.size(), 0);
+  std::vector<int> out, stack;
+  for (int seed : seeds) {
+    if (!reached[seed]) reached[seed] = 1, stack.push_back(seed);
+  }
+  while (!stack.empty()) {
+    const int cell = stack.back();
+    stack.pop_back();
+    out.push_back(cell);
+    const int gu = cell % g.width, gv = cell / g.width;
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        const int u = gu + du, v = gv + dv;
+        if (u < 0 || v < 0 || u >= g.width || v >= g.height) continue;
+        const int next = v * g.width + u;
+        if (reached[next] || !passable(next)) continue;
+        reached[next] = 1;
+        stack.push_back(next);
+      }
+    }
+  }
+  return out;
+}
+
+// The plane's 8-connected patches of inlier samples, as sample indices, largest first.
+std::vector<std::vector<int>> InlierPatches(const SampleGrid& g, const std::vector<char>& is_inlier,
+                                            const std::vector<int>& inliers) {
+  std::vector<char> labelled(g.samples.size(), 0);
+  std::vector<std::vector<int>> patches;
+  for (int seed : inliers) {
+    if (labelled[seed]) continue;
+    const std::vector<int> cells =
+        FloodFill(g, {g.CellOfPixel(g.sample_pixel[seed])}, [&](int cell) {
+          const int k = g.cell_sample[cell];
+          return k >= 0 && is_inlier[k];
+        });
+    patches.emplace_back();
+    for (int cell : cells) {
+      labelled[g.cell_sample[cell]] = 1;
+      patches.back().push_back(g.cell_sample[cell]);
+    }
+  }
+  std::stable_sort(patches.begin(), patches.end(),
+                   [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return patches;
+}
+
+// The inlier samples of one supporting surface: the largest patch and every level inlier patch
+// joined to it through cells whose point stands on the plane (an object on it hides the surface
+// or cuts it into pieces), never through a point below the plane (the floor seen past the table's
+// edge) or one without a reading. A band of wall crossing the plane's inlier band far behind the
+// table is reached through the wall above it, but is not level.
+std::vector<int> SupportingSurface(const OrganizedCloud& cloud, const SampleGrid& g,
+                                   const std::vector<char>& is_inlier, const Plane& plane,
+                                   const std::vector<std::vector<int>>& patches,
+                                   const ContextParams& params) {
+  std::vector<int> seeds;
+  for (int k : patches.front()) seeds.push_back(g.CellOfPixel(g.sample_pixel[k]));
+  const std::vector<int> cells = FloodFill(g, seeds, [&](int cell) {
+    const int k = g.cell_sample[cell];
+    if (k >= 0 && is_inlier[k]) return true;
+    const int i = g.PixelOfCell(cell);
+    if (!cloud.IsValid(i)) return false;
+    const double h = plane.Distance(cloud.p_C[i].cast<double>());
+    return h > -BandM(params, cloud.p_C[i].z()) && h < params.max_object_height_m;
+  });
+  std::vector<char> reached(g.samples.size(), 0);
+  for (int cell : cells) {
+    if (g.cell_sample[cell] >= 0) reached[g.cell_sample[cell]] = 1;
+  }
+  std::vector<int> members = patches.front();
+  for (std::size_t p = 1; p < patches.size(); ++p) {
+    if (!reached[patches[p].front()]) continue;
+    std::vector<int> pixels;
+    for (int k : patches[p]) pixels.push_back(g.sample_pixel[k]);
+    if (LevelPointShare(cloud, pixels, plane.n, 2 * g.stride) < kMinLevelShare) continue;
+    members.insert(members.end(), patches[p].begin(), patches[p].end());
+  }
+  return members;
+}
+
+// The best plane of the free samples by RANSAC, refined by least squares on its inliers twice;
+// nullopt when none holds min_inliers.
+template <typename Acceptable, typename Fit>
+std::optional<Plane> RansacPlane(const SampleGrid& g, const std::vector<int>& free,
+                                 const Acceptable& acceptable, const Fit& fit,
+                                 const ContextParams& params, int min_inliers, std::mt19937_64* rng,
+                                 std::vector<int>* inliers) {
+  auto count_inliers = [&](const Plane& plane, std::vector<int>* out) {
+    int count = 0;
+    for (int k : free) {
+      const Eigen::Vector3d& p = g.samples[k];
+      if (std::abs(plane.Distance(p)) < BandM(params, p.z())) {
+        ++count;
+        if (out != nullptr) out->push_back(k);
+      }
+    }
+    return count;
+  };
+  std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+  Plane best;
+  int best_count = 0;
+  for (int iteration = 0; iteration < params.ransac_iterations; ++iteration) {
+    const Eigen::Vector3d& a = g.samples[free[pick(*rng)]];
+    const Eigen::Vector3d& b = g.samples[free[pick(*rng)]];
+    const Eigen::Vector3d& c = g.samples[free[pick(*rng)]];
+    Plane plane;
+    plane.n = (b - a).cross(c - a);
+    const double norm = plane.n.norm();
+    if (norm < 1e-9) continue;
+    plane.n /= norm;
+    plane.d = -plane.n.dot(a);
+    if (plane.d < 0.0) plane.n = -plane.n, plane.d = -plane.d;
+    if (!acceptable(plane)) continue;
+    const int count = count_inliers(plane, nullptr);
+    if (count > best_count) best = plane, best_count = count;
+  }
+  if (best_count < min_inliers) return std::nullopt;
+  for (int round = 0; round < 2; ++round) {
+    inliers->clear();
+    count_inliers(best, inliers);
+    const Plane refined = fit(*inliers);
+    if (acceptable(refined)) best = refined;
+  }
+  inliers->clear();
+  count_inliers(best, inliers);
+  return best;
+}
+
+// The context of a supporting surface: its plane frame, the hull of its member samples, its
+// full-resolution inliers and the volume of interest above it.
+Context MakeContext(const OrganizedCloud& cloud, const SampleGrid& g, const Plane& plane,
+                    const std::vector<int>& members, const ContextParams& params) {
+  Context context;
+  context.normal_C = plane.n;
+  context.offset_m = plane.d;
+  context.max_object_height_m = params.max_object_height_m;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int k : members) mean += g.samples[k];
+  mean /= static_cast<double>(members.size());
+  context.origin_C = mean - plane.Distance(mean) * plane.n;
+  // x axis: the camera's x projected on the plane (any in-plane direction would do).
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - plane.n.x() * plane.n;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - plane.n.y() * plane.n;
+  context.axis_x_C = x.normalized();
+  context.axis_y_C = plane.n.cross(context.axis_x_C);
+  std::vector<Eigen::Vector2d> xy;
+  for (int k : members) xy.push_back(context.ToPlaneFrame(g.samples[k]).head<2>());
+  context.hull_xy_P = ConvexHull(std::move(xy));
+
+  std::vector<char> in_surface(g.cell_sample.size(), 0);
+  for (int k : members) in_surface[g.CellOfPixel(g.sample_pixel[k])] = 1;
+  for (int i = 0; i < cloud.size(); ++i) {
+    if (!cloud.IsValid(i)) continue;
+    const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
+    const double h = plane.Distance(p);
+    const double band = BandM(params, p.z());
+    if (std::abs(h) < band) {
+      if (in_surface[g.CellOfPixel(i)]) context.inlier_pixels.push_back(i);
+    } else if (h > band && h < params.max_object_height_m &&
+               context.HullContains(context.ToPlaneFrame(p).head<2>())) {
+      context.voi_pixels.push_back(i);
+    }
+  }
+  return context;
 }
 
 }  // namespace
@@ -151,145 +372,63 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
                                   const ContextParams& params) {
   std::string error;
   if (!params.IsValid(&error)) throw InputError("ContextParams: " + error);
-  const int s = params.sample_stride_px;
-  const int gw = (cloud.width + s - 1) / s, gh = (cloud.height + s - 1) / s;
-
-  // The sampled grid: grid cell -> sample index (-1 = no reading). With the pose known, points
-  // that cannot lie on a supporting surface (below min_height_m, or too close under the camera's
-  // height to be looked down on) are left out, so that the share of inliers counts among the
-  // points that could.
-  std::vector<Eigen::Vector3d> samples;
-  std::vector<int> sample_pixel;
-  std::vector<int> grid(static_cast<std::size_t>(gw) * gh, -1);
-  const double top_m = X_WC ? X_WC->translation().z() - kMinCameraClearanceM : 0.0;
-  for (int gv = 0; gv < gh; ++gv) {
-    for (int gu = 0; gu < gw; ++gu) {
-      const int i = gv * s * cloud.width + gu * s;
-      if (!cloud.IsValid(i)) continue;
-      if (X_WC) {
-        const double z_W = (*X_WC * cloud.p_C[i].cast<double>()).z();
-        const double band = BandM(params, cloud.p_C[i].z());
-        if (z_W < params.min_height_m - band || z_W > top_m + band) continue;
-      }
-      grid[gv * gw + gu] = static_cast<int>(samples.size());
-      samples.push_back(cloud.p_C[i].cast<double>());
-      sample_pixel.push_back(i);
-    }
-  }
+  const SampleGrid g = SampleFrame(cloud, X_WC, params);
   std::vector<Context> contexts;
-  if (samples.size() < 3) return contexts;
+  if (g.samples.size() < 3) return contexts;
   const int min_inliers =
-      static_cast<int>(std::ceil(params.min_inlier_fraction * static_cast<double>(samples.size())));
+      static_cast<int>(std::ceil(params.min_inlier_fraction * static_cast<double>(g.samples.size())));
 
   std::optional<Eigen::Vector3d> up_C;
   if (X_WC) up_C = X_WC->linear().transpose() * Eigen::Vector3d::UnitZ();
   const double cos_tilt = std::cos(params.max_tilt_rad);
+  auto acceptable = [&](const Plane& plane) {
+    if (X_WC) return plane.n.dot(*up_C) >= cos_tilt && plane.d >= kMinCameraClearanceM;
+    if (up_C) return plane.n.dot(*up_C) >= cos_tilt;
+    return -plane.n.y() >= params.min_image_up_component;
+  };
+  // With gravity known planes are fitted level; otherwise by least squares.
+  auto fit = [&](const std::vector<int>& which) {
+    return X_WC ? FitLevelPlane(g.samples, which, *up_C) : FitPlane(g.samples, which);
+  };
 
-  std::vector<char> taken(samples.size(), 0);
+  std::vector<char> taken(g.samples.size(), 0);
   std::mt19937_64 rng(params.seed);
   while (static_cast<int>(contexts.size()) < params.max_contexts) {
     std::vector<int> free;
-    for (int k = 0; k < static_cast<int>(samples.size()); ++k) {
+    for (int k = 0; k < static_cast<int>(g.samples.size()); ++k) {
       if (!taken[k]) free.push_back(k);
     }
     if (static_cast<int>(free.size()) < min_inliers) break;
-    auto acceptable = [&](const Plane& plane) {
-      if (X_WC) return plane.n.dot(*up_C) >= cos_tilt && plane.d >= kMinCameraClearanceM;
-      if (up_C) return plane.n.dot(*up_C) >= cos_tilt;
-      return -plane.n.y() >= params.min_image_up_component;
-    };
-    // With gravity known planes are fitted level; otherwise by least squares.
-    auto fit = [&](const std::vector<int>& which) {
-      return X_WC ? FitLevelPlane(samples, which, *up_C) : FitPlane(samples, which);
-    };
-    auto count_inliers = [&](const Plane& plane, std::vector<int>* inliers) {
-      int count = 0;
-      for (int k : free) {
-        const Eigen::Vector3d& p = samples[k];
-        if (std::abs(plane.Distance(p)) < BandM(params, p.z())) {
-          ++count;
-          if (inliers != nullptr) inliers->push_back(k);
-        }
-      }
-      return count;
-    };
-    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
-    Plane best;
-    int best_count = 0;
-    for (int iteration = 0; iteration < params.ransac_iterations; ++iteration) {
-      const Eigen::Vector3d& a = samples[free[pick(rng)]];
-      const Eigen::Vector3d& b = samples[free[pick(rng)]];
-      const Eigen::Vector3d& c = samples[free[pick(rng)]];
-      Plane plane;
-      plane.n = (b - a).cross(c - a);
-      const double norm = plane.n.norm();
-      if (norm < 1e-9) continue;
-      plane.n /= norm;
-      plane.d = -plane.n.dot(a);
-      if (plane.d < 0.0) plane.n = -plane.n, plane.d = -plane.d;
-      if (!acceptable(plane)) continue;
-      const int count = count_inliers(plane, nullptr);
-      if (count > best_count) best = plane, best_count = count;
-    }
-    if (best_count < min_inliers) break;
-    // Least-squares refinement on the inliers, twice.
     std::vector<int> inliers;
-    for (int round = 0; round < 2; ++round) {
-      inliers.clear();
-      count_inliers(best, &inliers);
-      const Plane refined = fit(inliers);
-      if (acceptable(refined)) best = refined;
-    }
-    inliers.clear();
-    count_inliers(best, &inliers);
-
-    // Keep the largest 8-connected component of the inliers on the sampled grid.
-    std::vector<char> is_inlier(samples.size(), 0);
+    const std::optional<Plane> ransac =
+        RansacPlane(g, free, acceptable, fit, params, min_inliers, &rng, &inliers);
+    if (!ransac) break;
+    std::vector<char> is_inlier(g.samples.size(), 0);
     for (int k : inliers) is_inlier[k] = 1;
-    std::vector<int> component(samples.size(), -1);
-    std::vector<int> best_members, members, stack;
-    for (int seed : inliers) {
-      if (component[seed] >= 0) continue;
-      members.clear();
-      stack.assign(1, seed);
-      component[seed] = seed;
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        members.push_back(k);
-        const int gu = (sample_pixel[k] % cloud.width) / s, gv = (sample_pixel[k] / cloud.width) / s;
-        for (int dv = -1; dv <= 1; ++dv) {
-          for (int du = -1; du <= 1; ++du) {
-            const int u = gu + du, v = gv + dv;
-            if (u < 0 || v < 0 || u >= gw || v >= gh) continue;
-            const int q = grid[v * gw + u];
-            if (q < 0 || !is_inlier[q] || component[q] >= 0) continue;
-            component[q] = seed;
-            stack.push_back(q);
-          }
-        }
-      }
-      if (members.size() > best_members.size()) best_members = members;
-    }
-    if (static_cast<int>(best_members.size()) < min_inliers) {
+    const std::vector<std::vector<int>> patches = InlierPatches(g, is_inlier, inliers);
+    const std::vector<int>& largest = patches.front();
+    if (static_cast<int>(largest.size()) < min_inliers) {
       // The plane is real but fragmented; do not let it be found again.
       for (int k : inliers) taken[k] = 1;
       continue;
     }
-    for (int k : best_members) taken[k] = 1;
-    // The component's own plane: a piece of a tilted or vertical surface (a wall meeting the
+    // The largest patch's own plane: a piece of a tilted or vertical surface (a wall meeting the
     // floor, a band of wall inside a level plane's inlier band at long range) can hold the most
-    // inliers of an acceptable plane and still not be one; its least-squares plane tells.
-    const Plane plane = fit(best_members);
-    if (!acceptable(plane) || (X_WC && !acceptable(FitPlane(samples, best_members)))) continue;
+    // inliers of an acceptable plane and still not be one; its least-squares plane tells. Only
+    // that patch is set aside when it fails, so that a table it touches can still be found.
+    for (int k : largest) taken[k] = 1;
+    const Plane plane = fit(largest);
+    if (!acceptable(plane) || (X_WC && !acceptable(FitPlane(g.samples, largest)))) continue;
     std::vector<int> member_pixels;
-    member_pixels.reserve(best_members.size());
-    for (int k : best_members) member_pixels.push_back(sample_pixel[k]);
-    if (LevelPointShare(cloud, member_pixels, plane.n, 2 * s) < kMinLevelShare) continue;
+    for (int k : largest) member_pixels.push_back(g.sample_pixel[k]);
+    if (LevelPointShare(cloud, member_pixels, plane.n, 2 * g.stride) < kMinLevelShare) continue;
+    const std::vector<int> members =
+        SupportingSurface(cloud, g, is_inlier, *ransac, patches, params);
+    for (int k : members) taken[k] = 1;
     // A plane inside an earlier context's volume of interest is the top of an object on it.
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (int k : best_members) centre += samples[k];
-    centre /= static_cast<double>(best_members.size());
+    for (int k : members) centre += g.samples[k];
+    centre /= static_cast<double>(members.size());
     const bool on_an_object = std::any_of(contexts.begin(), contexts.end(), [&](const Context& c) {
       const double h = c.HeightOf(centre);
       return h > 0.0 && h < c.max_object_height_m && c.HullContains(c.ToPlaneFrame(centre).head<2>());
@@ -297,44 +436,7 @@ std::vector<Context> FindContexts(const OrganizedCloud& cloud,
     if (on_an_object) continue;
     if (X_WC && (*X_WC * centre).z() < params.min_height_m) continue;
     if (!up_C) up_C = plane.n;
-
-    Context context;
-    context.normal_C = plane.n;
-    context.offset_m = plane.d;
-    context.max_object_height_m = params.max_object_height_m;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int k : best_members) mean += samples[k];
-    mean /= static_cast<double>(best_members.size());
-    context.origin_C = mean - plane.Distance(mean) * plane.n;
-    // x axis: the camera's x projected on the plane (any in-plane direction would do).
-    Eigen::Vector3d x = Eigen::Vector3d::UnitX() - plane.n.x() * plane.n;
-    if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitY() - plane.n.y() * plane.n;
-    context.axis_x_C = x.normalized();
-    context.axis_y_C = plane.n.cross(context.axis_x_C);
-    std::vector<Eigen::Vector2d> xy;
-    xy.reserve(best_members.size());
-    for (int k : best_members) xy.push_back(context.ToPlaneFrame(samples[k]).head<2>());
-    context.hull_xy_P = ConvexHull(std::move(xy));
-
-    // Full resolution: inliers near the component's samples, and the volume of interest.
-    std::vector<char> in_component(grid.size(), 0);
-    for (int k : best_members) {
-      in_component[((sample_pixel[k] / cloud.width) / s) * gw + (sample_pixel[k] % cloud.width) / s] = 1;
-    }
-    for (int i = 0; i < cloud.size(); ++i) {
-      if (!cloud.IsValid(i)) continue;
-      const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
-      const double h = plane.Distance(p);
-      const double band = BandM(params, p.z());
-      if (std::abs(h) < band) {
-        const int u = (i % cloud.width) / s, v = (i / cloud.width) / s;
-        if (in_component[v * gw + u]) context.inlier_pixels.push_back(i);
-      } else if (h > band && h < params.max_object_height_m &&
-                 context.HullContains(context.ToPlaneFrame(p).head<2>())) {
-        context.voi_pixels.push_back(i);
-      }
-    }
-    contexts.push_back(std::move(context));
+    contexts.push_back(MakeContext(cloud, g, plane, members, params));
   }
   return contexts;
 }

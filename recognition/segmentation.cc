@@ -49,38 +49,56 @@ bool Joinable(const Cell& a, const Cell& b, const SegmentationParams& params,
   return cos_angle >= (convex ? cos_convex : cos_concave);
 }
 
-// Whether the straight gap between a and b lies behind nearer measured surfaces.
-bool GapIsOccluded(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float step_m,
-                   const OrganizedCloud& cloud, const CameraIntrinsics& K, double margin_m) {
+// What the straight gap between the nearest cells of two segments shows: its samples every
+// cell size, each classed by the measured point at its pixel.
+struct GapSamples {
+  int own = 0;      // the pixel is one of the two segments' own points: says nothing
+  int hidden = 0;   // a third surface, clearly nearer than the gap, hides it
+  int visible = 0;  // the measured surface lies at or behind the gap: the gap is seen empty
+  int unknown = 0;  // no reading
+};
+
+GapSamples ClassifyGap(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float step_m,
+                       const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                       const std::vector<int>& part_of_pixel, int part_a, int part_b,
+                       double margin_m) {
+  GapSamples out;
   const Eigen::Vector3f gap = b - a;
   const int steps = static_cast<int>(gap.norm() / step_m);
-  int hidden = 0;
   for (int k = 1; k < steps; ++k) {
     const Eigen::Vector3f q = a + gap * (static_cast<float>(k) / steps);
     const Eigen::Vector2d uv = K.Project(q.cast<double>());
     const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-    if (u < 0 || v < 0 || u >= cloud.width || v >= cloud.height) return false;
+    if (u < 0 || v < 0 || u >= cloud.width || v >= cloud.height) {
+      ++out.unknown;
+      continue;
+    }
     const int i = v * cloud.width + u;
-    // No reading says nothing either way.
-    if (!cloud.IsValid(i)) continue;
-    if (cloud.p_C[i].z() > q.z() - margin_m * std::max(1.0f, q.z() * q.z())) return false;
-    ++hidden;
+    if (part_of_pixel[i] == part_a || part_of_pixel[i] == part_b) {
+      ++out.own;
+    } else if (!cloud.IsValid(i)) {
+      ++out.unknown;
+    } else if (cloud.p_C[i].z() < q.z() - margin_m * std::max(1.0f, q.z() * q.z())) {
+      ++out.hidden;
+    } else {
+      ++out.visible;
+    }
   }
-  return hidden > 0;
+  return out;
 }
 
 // Mean sine of the angles at which the cells two apart (about 1 cm) rise off cell c's tangent
 // plane toward the camera: clearly positive only in a concave crease. Kinect depth rounds a
 // crease over more than a cell, so that no single neighbour pair folds sharply there.
-float MeanRise(const Octree& octree, int c) {
+float MeanRise(const Octree& octree, int c, int apart) {
   const Cell& cell = octree.cell(c);
   if (cell.normal_C.isZero()) return 0.0f;
   const std::array<int, 3>& k = cell.key;
   float sum = 0.0f;
   int count = 0;
-  for (int dz = -2; dz <= 2; dz += 2) {
-    for (int dy = -2; dy <= 2; dy += 2) {
-      for (int dx = -2; dx <= 2; dx += 2) {
+  for (int dz = -apart; dz <= apart; dz += apart) {
+    for (int dy = -apart; dy <= apart; dy += apart) {
+      for (int dx = -apart; dx <= apart; dx += apart) {
         const int m = octree.CellAt(k[0] + dx, k[1] + dy, k[2] + dz);
         if (m < 0 || m == c) continue;
         const Eigen::Vector3f d = octree.cell(m).mean_C - cell.mean_C;
@@ -92,6 +110,102 @@ float MeanRise(const Octree& octree, int c) {
     }
   }
   return count > 0 ? sum / count : 0.0f;
+}
+
+// One segment as the occluded-gap join sees it.
+// Nearest cells are sought among at most kProbe cells a segment; the normals near the gap are
+// averaged over kNearGapM around its ends [m].
+constexpr std::size_t kProbe = 200;
+constexpr float kNearGapM = 0.02f;
+
+struct PartSummary {
+  int root = -1;
+  std::vector<int> cells;
+  std::vector<int> probes;  // at most kProbe of its cells, evenly spread
+  int top_z = 0;  // the highest cell's height index
+};
+
+// Mean normal of the part's cells within radius_m of p (zero when none has one).
+Eigen::Vector3f NearEndNormal(const Octree& octree, const PartSummary& part,
+                              const Eigen::Vector3f& p, float radius_m) {
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+  for (int c : part.cells) {
+    const Cell& cell = octree.cell(c);
+    if ((cell.mean_C - p).squaredNorm() <= radius_m * radius_m) normal += cell.normal_C;
+  }
+  return normal.norm() > 0.0f ? normal.normalized() : normal;
+}
+
+// The segments of at least min_segment_points, each with its probes and top, and which of them
+// each pixel belongs to (-1: none).
+std::vector<PartSummary> SummariseParts(const Octree& octree, const SegmentationParams& params,
+                                        const std::vector<int>& points, int pixel_count,
+                                        DisjointSets* sets, std::vector<int>* part_of_pixel) {
+  std::vector<PartSummary> parts;
+  std::vector<int> part_of_root(octree.cell_count(), -1);
+  for (int c = 0; c < octree.cell_count(); ++c) {
+    const int r = sets->Find(c);
+    if (points[r] < params.min_segment_points) continue;
+    if (part_of_root[r] < 0) {
+      part_of_root[r] = static_cast<int>(parts.size());
+      parts.emplace_back();
+      parts.back().root = r;
+    }
+    parts[part_of_root[r]].cells.push_back(c);
+  }
+  part_of_pixel->assign(pixel_count, -1);
+  for (std::size_t s = 0; s < parts.size(); ++s) {
+    PartSummary& part = parts[s];
+    const std::size_t stride = (part.cells.size() + kProbe - 1) / kProbe;
+    part.top_z = octree.cell(part.cells.front()).key[2];
+    for (std::size_t k = 0; k < part.cells.size(); ++k) {
+      if (k % stride == 0) part.probes.push_back(part.cells[k]);
+      part.top_z = std::max(part.top_z, octree.cell(part.cells[k]).key[2]);
+      for (int i : octree.CellPixels(part.cells[k])) (*part_of_pixel)[i] = static_cast<int>(s);
+    }
+  }
+  return parts;
+}
+
+// Parts of one object that a nearer one splits: a pair joins when the straight gap between their
+// nearest cells is hidden by a third surface, not seen empty, and the parts continue one surface
+// across it (tops level, normals near the gap alike).
+void JoinOccludedParts(const Octree& octree, const OrganizedCloud& cloud,
+                       const CameraIntrinsics& intrinsics, const SegmentationParams& params,
+                       const std::vector<int>& points, DisjointSets* sets) {
+  std::vector<int> part_of_pixel;
+  const std::vector<PartSummary> parts =
+      SummariseParts(octree, params, points, cloud.size(), sets, &part_of_pixel);
+  const float cell = static_cast<float>(octree.params().cell_size_m);
+  const float max_gap2 = static_cast<float>(params.max_occluded_gap_m * params.max_occluded_gap_m);
+  std::vector<std::pair<int, int>> joins;
+  for (std::size_t a = 0; a < parts.size(); ++a) {
+    for (std::size_t b = a + 1; b < parts.size(); ++b) {
+      float best = max_gap2;
+      int ca = -1, cb = -1;
+      for (int p : parts[a].probes) {
+        for (int q : parts[b].probes) {
+          const float d2 = (octree.cell(p).mean_C - octree.cell(q).mean_C).squaredNorm();
+          if (d2 < best) best = d2, ca = p, cb = q;
+        }
+      }
+      if (ca < 0) continue;
+      const Eigen::Vector3f pa = octree.cell(ca).mean_C, pb = octree.cell(cb).mean_C;
+      const GapSamples gap = ClassifyGap(pa, pb, cell, cloud, intrinsics, part_of_pixel,
+                                         static_cast<int>(a), static_cast<int>(b),
+                                         params.occlusion_margin_m);
+      const Eigen::Vector3f normal_a = NearEndNormal(octree, parts[a], pa, kNearGapM);
+      const Eigen::Vector3f normal_b = NearEndNormal(octree, parts[b], pb, kNearGapM);
+      const double top_difference_m = cell * std::abs(parts[a].top_z - parts[b].top_z);
+      const bool one_object =
+          gap.hidden >= params.min_hidden_gap_samples &&
+          gap.visible <= params.max_visible_gap_fraction * (gap.hidden + gap.visible) &&
+          top_difference_m <= params.max_occluded_top_difference_m + 1e-6 &&
+          normal_a.dot(normal_b) >= params.min_occluded_normal_cos;
+      if (one_object) joins.emplace_back(parts[a].root, parts[b].root);
+    }
+  }
+  for (const auto& [a, b] : joins) sets->Join(a, b);
 }
 
 }  // namespace
@@ -116,11 +230,22 @@ bool SegmentationParams::IsValid(std::string* error) const {
   if (!(min_crease_rise_rad >= 0.0 && min_crease_rise_rad < 1.5)) {
     return fail("min_crease_rise_rad: must be 0 (off) or in (0, 1.5)");
   }
+  if (max_crease_baseline_cells < 2) return fail("max_crease_baseline_cells: must be at least 2");
   if (!(max_colour_distance >= 0.0)) return fail("max_colour_distance: must be 0 (off) or more");
   if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
   if (merge_below_points < 0) return fail("merge_below_points: must be 0 (off) or more");
   if (!(max_occluded_gap_m >= 0.0)) return fail("max_occluded_gap_m: must be 0 (off) or more");
   if (!(occlusion_margin_m > 0.0)) return fail("occlusion_margin_m: must be positive");
+  if (min_hidden_gap_samples < 1) return fail("min_hidden_gap_samples: must be at least 1");
+  if (!(max_visible_gap_fraction >= 0.0 && max_visible_gap_fraction < 1.0)) {
+    return fail("max_visible_gap_fraction: must be in [0, 1)");
+  }
+  if (!(max_occluded_top_difference_m >= 0.0)) {
+    return fail("max_occluded_top_difference_m: must be 0 or more");
+  }
+  if (!(min_occluded_normal_cos >= -1.0 && min_occluded_normal_cos <= 1.0)) {
+    return fail("min_occluded_normal_cos: must be in [-1, 1]");
+  }
   return true;
 }
 
@@ -137,17 +262,19 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   const double sin_step = std::sin(params.min_step_to_ray_angle_rad);
 
   // Crease cells grown by their neighbours: a band at least three cells wide, which a region
-  // growing over 26 neighbours cannot cross diagonally. Only where a depth step is finer than
-  // the rise looked for: z^2 / (subpixels f b) <= rise, i.e. z <= sqrt(rise subpixels f b).
+  // growing over 26 neighbours cannot cross diagonally. Only where the rise looked for over the
+  // baseline exceeds a depth step, so that quantised depth on a flat face does not read as one.
   std::vector<char> in_crease(n, 0);
   if (params.min_crease_rise_rad > 0.0) {
     const float sin_rise = static_cast<float>(std::sin(params.min_crease_rise_rad));
-    const double rise_m = 2.0 * octree.params().cell_size_m * sin_rise;
-    const float max_range_m = static_cast<float>(
-        std::sqrt(rise_m / sensor.DepthStepM(1.0)));
     for (int c = 0; c < n; ++c) {
-      if (octree.cell(c).mean_C.z() > max_range_m) continue;
-      if (MeanRise(octree, c) <= sin_rise) continue;
+      // The rise is read over cells `apart` apart, the fewest whose rise exceeds a depth step.
+      const double z = octree.cell(c).mean_C.z();
+      const double step_m = sensor.DepthStepM(z);
+      const int apart = std::max(2, static_cast<int>(std::ceil(
+                                        step_m / (octree.params().cell_size_m * sin_rise))));
+      if (apart > params.max_crease_baseline_cells) continue;
+      if (MeanRise(octree, c, apart) <= sin_rise) continue;
       in_crease[c] = 1;
       octree.ForEachNeighbour(c, [&](int m) { in_crease[m] = 1; });
     }
@@ -220,44 +347,7 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
 
   // Parts of one object that a nearer one splits: the gap between them is hidden.
   if (params.max_occluded_gap_m > 0.0) {
-    std::vector<int> roots;
-    std::vector<std::vector<int>> members(n);
-    for (int c = 0; c < n; ++c) {
-      const int r = sets.Find(c);
-      if (points[r] < params.min_segment_points) continue;
-      if (members[r].empty()) roots.push_back(r);
-      members[r].push_back(c);
-    }
-    // Nearest cells from at most kProbe cells a segment.
-    constexpr std::size_t kProbe = 200;
-    std::vector<std::vector<Eigen::Vector3f>> probes(roots.size());
-    for (std::size_t s = 0; s < roots.size(); ++s) {
-      const std::vector<int>& cells = members[roots[s]];
-      const std::size_t stride = (cells.size() + kProbe - 1) / kProbe;
-      for (std::size_t k = 0; k < cells.size(); k += stride) {
-        probes[s].push_back(octree.cell(cells[k]).mean_C);
-      }
-    }
-    const float cell = static_cast<float>(octree.params().cell_size_m);
-    const float max_gap2 = static_cast<float>(params.max_occluded_gap_m * params.max_occluded_gap_m);
-    std::vector<std::pair<int, int>> joins;
-    for (std::size_t a = 0; a < roots.size(); ++a) {
-      for (std::size_t b = a + 1; b < roots.size(); ++b) {
-        float best = max_gap2;
-        Eigen::Vector3f pa = Eigen::Vector3f::Zero(), pb = Eigen::Vector3f::Zero();
-        for (const Eigen::Vector3f& p : probes[a]) {
-          for (const Eigen::Vector3f& q : probes[b]) {
-            const float d2 = (p - q).squaredNorm();
-            if (d2 < best) best = d2, pa = p, pb = q;
-          }
-        }
-        if (best >= max_gap2) continue;
-        if (GapIsOccluded(pa, pb, cell, cloud, intrinsics, params.occlusion_margin_m)) {
-          joins.emplace_back(roots[a], roots[b]);
-        }
-      }
-    }
-    for (const auto& [a, b] : joins) sets.Join(a, b);
+    JoinOccludedParts(octree, cloud, intrinsics, params, points, &sets);
     points_of(&points);
   }
 

@@ -17,16 +17,22 @@ namespace cogrec::recognition {
 struct SegmentationParams {
   // Neighbouring cells whose normals fold concavely by more than this are a boundary [rad].
   double max_concave_angle_rad = 25.0 * 3.14159265358979 / 180.0;
-  // A cell whose cells two apart (about 1 cm) rise off its tangent plane toward the camera by
-  // more than this on average lies in a concave crease, where one object stands on or against
-  // another; it and its neighbours join no segment directly but by the small-piece merge below.
-  // Catches creases that depth smoothing has rounded below max_concave_angle_rad per cell pair
-  // [rad]; 0 = off. The test reads a rise of 2 cells x sin(min_crease_rise_rad) (2.6 mm at 15 deg
-  // and 5 mm cells), so it is applied only to cells whose depth the sensor resolves that finely:
-  // where one depth quantisation step (SensorModelParams::DepthStepM) is larger, the steps of
-  // quantised depth on a flat face rise like a crease (the Kinect v1 resolves 2.6 mm up to
-  // 0.95 m). 15 deg finds 33 of the 35 mOSD objects (29 without; docs/recognition.md).
+  // A cell whose cells k apart rise off its tangent plane toward the camera by more than this
+  // on average lies in a concave crease, where one object stands on or against another; it and
+  // its neighbours join no segment directly but by the small-piece merge below. Catches creases
+  // that depth smoothing has rounded below max_concave_angle_rad per cell pair [rad]; 0 = off.
+  // The baseline k is the fewest cells (at least 2) over which the rise, k x cell x
+  // sin(min_crease_rise_rad), exceeds one depth quantisation step (SensorModelParams::DepthStepM)
+  // at the cell's range, so that the steps of quantised depth on a flat face do not read as a
+  // crease; cells that would need more than max_crease_baseline_cells are not tested. 15 deg
+  // finds 33 of the 35 mOSD objects of the 15 scenes it was chosen on (29 without;
+  // docs/recognition.md).
   double min_crease_rise_rad = 15.0 * 3.14159265358979 / 180.0;
+  // 2 (1 cm at 5 mm cells) reaches 0.95 m on a Kinect v1, 3 about 1.15 m. On mOSD the 45 learn
+  // scenes find 106 of 112 objects at 2 to 6 and the mixed test scenes 26 of 31 at 2, 28 at 3 to
+  // 6; but 3 lost rendered views (tuning views 490 -> 487 of 528, held-out 88 -> 87 of 88: a
+  // bowl's inside split off), so 2 is kept (docs/recognition.md).
+  int max_crease_baseline_cells = 2;
   // Convex folds sharper than this are a boundary too; a box's own edges fold by 90 degrees [rad].
   double max_convex_angle_rad = 150.0 * 3.14159265358979 / 180.0;
   // A fold counts as convex (and so passes up to max_convex_angle_rad) only when the difference
@@ -48,11 +54,21 @@ struct SegmentationParams {
   // ... and those still smaller than this afterwards are dropped as noise.
   int min_segment_points = 300;
   // Two segments join as parts of one occluded object when the straight gap between their
-  // nearest cells is shorter than this and lies entirely behind nearer surfaces [m]; 0 = off.
-  double max_occluded_gap_m = 0.4;
-  // A gap point counts as hidden when the measured surface at its pixel is nearer by this much
-  // at 1 m range (growing with the range squared) [m].
-  double occlusion_margin_m = 0.005;
+  // nearest cells is shorter than this [m] and the gap and the parts show it (below); 0 = off.
+  double max_occluded_gap_m = 0.25;
+  // The gap is sampled every cell. A sample whose pixel is one of the two parts' own points says
+  // nothing (the parts touch there or one hides the other); one whose measured surface is
+  // nearer by occlusion_margin_m at 1 m (growing with the range squared) is hidden by a third
+  // surface; one whose measured surface lies behind it shows the gap empty [m].
+  double occlusion_margin_m = 0.01;
+  // At least this many samples hidden by a third surface...
+  int min_hidden_gap_samples = 3;
+  // ... and at most this share of the hidden and empty samples empty.
+  double max_visible_gap_fraction = 0.12;
+  // The parts continue one surface across the occluder: their tops differ by at most this [m]
+  // and the mean normals of their cells within 2 cm of the gap by at most acos of the cosine.
+  double max_occluded_top_difference_m = 0.01;
+  double min_occluded_normal_cos = 0.5;
 
   bool IsValid(std::string* error) const;
 };

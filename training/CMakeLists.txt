@@ -3,6 +3,7 @@
 add_library(cogrec_training
   detection_calibration.cc
   object_training.cc
+  clutter_views.cc
   solo_views.cc
 )
 target_include_directories(cogrec_training PUBLIC ${PROJECT_SOURCE_DIR})

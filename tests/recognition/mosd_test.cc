@@ -13,13 +13,16 @@
 #include "recognition/baseline_pipeline.h"
 #include "recognition/cloud_io.h"
 #include "recognition/front_end.h"
+#include "recognition/mosd.h"
+#include "recognition/segmentation_score.h"
 
 namespace cogrec::recognition {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kLearnDir = fs::path(COGREC_SOURCE_DIR) / ".." / "shared" / "data" / "mOSD" / "learn";
+const fs::path kMosdDir = fs::path(COGREC_SOURCE_DIR) / ".." / "shared" / "data" / "mOSD";
+const fs::path kLearnDir = kMosdDir / "learn";
 const char* const kScenes[] = {"learn0",  "learn5",  "learn17", "learn20", "learn25",
                                "learn26", "learn27", "learn28", "learn29", "learn30",
                                "learn31", "learn32", "learn33", "learn38", "learn41"};
@@ -35,48 +38,12 @@ struct Scene {
   std::vector<std::uint32_t> labels;
 };
 
-Scene LoadScene(const std::string& name) {
-  const std::string path = (kLearnDir / (name + ".pcd")).string();
+Scene LoadScene(const std::string& name, const fs::path& dir = kLearnDir) {
+  const std::string path = (dir / (name + ".pcd")).string();
   return {name, LoadOrganizedPcd(path), LoadPcdUintField(path, "label")};
 }
 
 bool IsTable(std::uint32_t label) { return label >= 1 && label <= 9; }
-
-// Object-level scores of one scene: an object (label / 10 >= 2, parts merged) is found when one
-// segment covers it with intersection-over-union >= 0.5; a segment that covers no object so is
-// extra.
-struct Score {
-  int objects = 0;
-  int found = 0;
-  int segments = 0;
-  int extra = 0;
-};
-
-Score ScoreSegments(const std::vector<std::uint32_t>& labels,
-                    const std::vector<std::vector<int>>& segments) {
-  std::map<int, int> object_size;
-  for (std::uint32_t label : labels) {
-    if (label / 10 >= 2) ++object_size[label / 10];
-  }
-  Score score;
-  score.objects = static_cast<int>(object_size.size());
-  score.segments = static_cast<int>(segments.size());
-  std::map<int, bool> found;
-  for (const std::vector<int>& segment : segments) {
-    std::map<int, int> common;
-    for (int i : segment) {
-      if (labels[i] / 10 >= 2) ++common[labels[i] / 10];
-    }
-    bool matched = false;
-    for (const auto& [object, n] : common) {
-      const double iou = static_cast<double>(n) / (object_size[object] + segment.size() - n);
-      if (iou >= 0.5) found[object] = matched = true;
-    }
-    if (!matched) ++score.extra;
-  }
-  score.found = static_cast<int>(found.size());
-  return score;
-}
 
 TEST(Mosd, IntrinsicsFitTheKinect) {
   SKIP_WITHOUT_MOSD();
@@ -114,7 +81,7 @@ TEST_P(MosdSegmentation, RecallBeatsTheClassicPipeline) {
   FrontEndParams params;
   if (GetParam() >= 0.0) params.segmentation.min_crease_rise_rad = GetParam();
   using Clock = std::chrono::steady_clock;
-  Score ours_total, baseline_total;
+  SegmentationScore ours_total, baseline_total;
   double ours_s = 0.0, baseline_s = 0.0;
   std::printf("scene    objects | ours found segs extra   ms | classic found segs extra   ms\n");
   for (const char* name : kScenes) {
@@ -129,16 +96,16 @@ TEST_P(MosdSegmentation, RecallBeatsTheClassicPipeline) {
     for (const ContextSegments& context : result) {
       for (const ObjectSegment& segment : context.segments) segments.push_back(segment.pixels);
     }
-    const Score ours = ScoreSegments(scene.labels, segments);
-    const Score classic = ScoreSegments(scene.labels, baseline.clusters);
+    const std::vector<int> truth = MosdObjectOfPixel(scene.labels);
+    const SegmentationScore ours = ScoreSegmentation(truth, segments);
+    const SegmentationScore classic = ScoreSegmentation(truth, baseline.clusters);
     const double ours_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double classic_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
     std::printf("%-8s %7d | %10d %4d %5d %4.0f | %13d %4d %5d %4.0f\n", name, ours.objects,
                 ours.found, ours.segments, ours.extra, ours_ms, classic.found, classic.segments,
                 classic.extra, classic_ms);
-    ours_total.objects += ours.objects, ours_total.found += ours.found;
-    ours_total.segments += ours.segments, ours_total.extra += ours.extra;
-    baseline_total.found += classic.found, baseline_total.extra += classic.extra;
+    ours_total += ours;
+    baseline_total += classic;
     ours_s += ours_ms / 1000.0, baseline_s += classic_ms / 1000.0;
   }
   const int n = static_cast<int>(std::size(kScenes));
@@ -172,6 +139,75 @@ INSTANTIATE_TEST_SUITE_P(AsShippedAndCreaseOff, MosdSegmentation, ::testing::Val
                            return info.param == 0.0 ? std::string("crease_off")
                                                     : std::string("as_shipped");
                          });
+
+std::vector<std::vector<int>> FrontEndSegments(const OrganizedCloud& cloud) {
+  std::vector<std::vector<int>> segments;
+  for (const ContextSegments& context : RunFrontEnd(cloud, std::nullopt, std::nullopt)) {
+    for (const ObjectSegment& segment : context.segments) segments.push_back(segment.pixels);
+  }
+  return segments;
+}
+
+// Every scene in ../shared/data/mOSD (the 45 learn scenes, the mixed and complex test scenes), per
+// category. The learn set is held to issue 12's bar (0.92); the test categories, short of its 0.85,
+// are held at what they reach (mixed 26 of 31, complex 39 of 46), so that they cannot slip back.
+TEST(Mosd, RecallPerCategoryOverEveryScene) {
+  SKIP_WITHOUT_MOSD();
+  std::map<std::string, SegmentationScore> by_category;
+  SegmentationScore learn;
+  for (const fs::path& dir : {kLearnDir, kMosdDir / "test"}) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() != ".pcd") continue;
+      const Scene scene = LoadScene(entry.path().stem().string(), dir);
+      const SegmentationScore score =
+          ScoreSegmentation(MosdObjectOfPixel(scene.labels), FrontEndSegments(scene.cloud));
+      by_category[MosdCategory(scene.name)] += score;
+      if (dir == kLearnDir) learn += score;
+    }
+  }
+  for (const auto& [category, score] : by_category) {
+    std::printf("%-18s %3d of %3d (recall %.3f), %d extra, %d glued\n", category.c_str(),
+                score.found, score.objects, score.Recall(), score.extra, score.glued);
+  }
+  std::printf("learn set: %d of %d (recall %.3f)\n", learn.found, learn.objects, learn.Recall());
+  EXPECT_EQ(learn.objects, 112);
+  EXPECT_GE(learn.Recall(), 0.92);
+  ASSERT_EQ(by_category.count("mixed"), 1u);
+  ASSERT_EQ(by_category.count("complex"), 1u);
+  EXPECT_GE(by_category["mixed"].found, 26);
+  EXPECT_GE(by_category["complex"].found, 39);
+}
+
+// test55 (14 objects, heavy clutter): the objects cut the visible table into pieces, and the
+// largest piece alone left half of them outside every context, the rest of the table was a second
+// context and a book's top a third. The whole plane is one context, and its volume of interest
+// holds the objects.
+TEST(Mosd, OneContextCoversEveryObjectOfAClutteredTable) {
+  SKIP_WITHOUT_MOSD();
+  const Scene scene = LoadScene("test55", kMosdDir / "test");
+  const std::vector<Context> contexts = FindContexts(scene.cloud, std::nullopt);
+  ASSERT_EQ(contexts.size(), 1u);
+  std::vector<char> in_voi(scene.labels.size(), 0);
+  for (int i : contexts[0].voi_pixels) in_voi[i] = 1;
+  // Per object: its points, and those in the volume of interest.
+  std::map<int, std::pair<int, int>> points;
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) {
+    if (scene.labels[i] < 20 || !scene.cloud.IsValid(static_cast<int>(i))) continue;
+    auto& [all, covered] = points[scene.labels[i] / 10];
+    ++all;
+    covered += in_voi[i];
+  }
+  int held = 0;
+  for (const auto& [object, count] : points) {
+    std::printf("test55 object %2d: %4d of %4d points in the volume of interest\n", object,
+                count.second, count.first);
+    held += 2 * count.second >= count.first;
+  }
+  EXPECT_EQ(points.size(), 14u);
+  // All but one hold at least half their points there; the one is a flat board whose points
+  // (about 1 cm above the table) lie inside the plane's inlier band.
+  EXPECT_GE(held, 13);
+}
 
 }  // namespace
 }  // namespace cogrec::recognition

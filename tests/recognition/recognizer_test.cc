@@ -55,8 +55,12 @@ TEST_F(RecognizerTest, ClassifiesWithModelsAndSharesTheTargetPosterior) {
       "first", std::vector<CandidateFeatures>{measured.objects[0].features}));
   models.objects.push_back(FitObjectModel(
       "second", std::vector<CandidateFeatures>{measured.objects[1].features}));
+  // Classification alone: with two models every segment matches one of them, and the part merge
+  // (tested in tests/training/part_merge_test.cc) may join two that border each other.
+  RecognizerParams params;
+  params.merge_parts_of_one_object = false;
   const RecognitionResult result =
-      Recognizer({}, models, "first").Recognize(cloud, frame_->X_WC, frame_->rgb_intrinsics);
+      Recognizer(params, models, "first").Recognize(cloud, frame_->X_WC, frame_->rgb_intrinsics);
   ASSERT_EQ(result.objects.size(), measured.objects.size());
   for (int k = 0; k < 2; ++k) {
     const RecognizedObject& object = result.objects[k];

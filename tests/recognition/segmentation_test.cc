@@ -87,6 +87,73 @@ TEST(TwoTouchingBoxes, JoinWithoutTheConvexAlignment) {
   EXPECT_EQ(result[0].segments.size(), 1u);
 }
 
+// A long low box seen behind a nearer pole that cuts it in two, or two boxes of different heights
+// side by side behind it; eye in front of the pole, looking down at 37 degrees.
+testing::SyntheticScene BehindAPole(const std::vector<testing::RayCastBox>& behind) {
+  std::vector<testing::RayCastBox> boxes = {
+      testing::AxisBox({-0.015, -0.215, 0.0}, {0.015, -0.185, 0.35}, {40, 200, 40})};
+  boxes.insert(boxes.end(), behind.begin(), behind.end());
+  return testing::RayCast(boxes, Eigen::Vector3d(0.0, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05),
+                          0.5, 0);
+}
+
+int SegmentCount(const std::vector<ContextSegments>& result) {
+  int count = 0;
+  for (const ContextSegments& context : result) count += static_cast<int>(context.segments.size());
+  return count;
+}
+
+TEST(OccludedGapJoin, JoinsTheTwoPartsOfABoxThatAPoleSplits) {
+  const testing::SyntheticScene scene =
+      BehindAPole({testing::AxisBox({-0.15, 0.05, 0.0}, {0.15, 0.11, 0.08}, {200, 40, 40})});
+  const FrontEndParams params = testing::TableAtZeroFrontEnd();
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, scene.X_WC, CameraIntrinsics{}, params);
+  EXPECT_EQ(SegmentCount(result), 2);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.9);
+  // Without the join the box is two parts, neither of them half of it.
+  FrontEndParams no_join = params;
+  no_join.segmentation.max_occluded_gap_m = 0.0;
+  const std::vector<ContextSegments> split =
+      RunFrontEnd(scene.cloud, scene.X_WC, CameraIntrinsics{}, no_join);
+  EXPECT_EQ(SegmentCount(split), 3);
+  EXPECT_LT(BestIou(split, scene.labels, 3), 0.6);
+}
+
+// The gap between the two boxes is hidden by the pole, as it is between the parts of one box, but
+// their tops differ by 6 cm: no surface continues across the occluder, and they stay apart (the
+// former rule, a hidden gap alone, glued them).
+TEST(OccludedGapJoin, KeepsTwoObjectsOfDifferentHeightsBehindAPoleApart) {
+  const testing::SyntheticScene scene =
+      BehindAPole({testing::AxisBox({-0.15, 0.05, 0.0}, {-0.01, 0.11, 0.08}, {200, 40, 40}),
+                   testing::AxisBox({0.01, 0.05, 0.0}, {0.15, 0.11, 0.14}, {40, 40, 200})});
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, scene.X_WC, CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
+  EXPECT_EQ(SegmentCount(result), 3);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.9);
+  EXPECT_GT(BestIou(result, scene.labels, 4), 0.9);
+  // The hidden gap alone would join them: the continuity of the tops is what keeps them apart.
+  FrontEndParams gap_only = testing::TableAtZeroFrontEnd();
+  gap_only.segmentation.max_occluded_top_difference_m = 1.0;
+  const std::vector<ContextSegments> glued =
+      RunFrontEnd(scene.cloud, scene.X_WC, CameraIntrinsics{}, gap_only);
+  EXPECT_EQ(SegmentCount(glued), 2);
+}
+
+// Two equal boxes with the table seen between them: the empty gap keeps them apart.
+TEST(OccludedGapJoin, KeepsBoxesWithTheGapSeenEmptyApart) {
+  const std::vector<testing::RayCastBox> boxes = {
+      testing::AxisBox({-0.15, 0.05, 0.0}, {-0.03, 0.11, 0.08}, {200, 40, 40}),
+      testing::AxisBox({0.03, 0.05, 0.0}, {0.15, 0.11, 0.08}, {200, 40, 40})};
+  const testing::SyntheticScene scene = testing::RayCast(
+      boxes, Eigen::Vector3d(0.0, -0.8, 0.6), Eigen::Vector3d(0.0, 0.0, 0.05), 0.5, 0);
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, scene.X_WC, CameraIntrinsics{}, testing::TableAtZeroFrontEnd());
+  EXPECT_EQ(SegmentCount(result), 2);
+  EXPECT_GT(BestIou(result, scene.labels, 2), 0.9);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.9);
+}
+
 TEST(JoinSegments, UnitesCellsPixelsAndPointsAndKeepsTheSmallerId) {
   ObjectSegment a, b;
   a.id = 4, a.cells = {7, 2}, a.pixels = {30, 10}, a.point_count = 1;

@@ -95,9 +95,10 @@ TEST(PartMergeTest, BowlSplitByItsRimIsOneObject) {
 }
 
 // The yellow cup seen into from the cup_in_plain_view start (the errand's first look) splits
-// into its body and its inside. Both parts and the whole cup are sure of the cup, the body alone
-// by more evidence than the whole: the merge takes the union within its tolerance, so that the
-// cup is one segment centred on the cup.
+// into its body and its inside. Both parts and the whole cup are sure of the cup: the merge takes
+// the union, so that the cup is one segment centred on the cup. (Until the occluded-gap join and
+// the contexts changed, the body alone had more evidence than the whole and only the merge's
+// tolerance joined them; the whole now has at least the body's, docs/recognition.md.)
 TEST(PartMergeTest, CupSplitByItsRimIsOneObject) {
   sim::TestBench bench(
       sim::LoadWorldConfig(std::string(COGREC_SOURCE_DIR) + "/worlds/cup_in_plain_view.yaml"), {});

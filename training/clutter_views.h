@@ -1,0 +1,91 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/pose.h"
+#include "recognition/front_end.h"
+#include "recognition/segmentation_score.h"
+#include "sim/gl/gl_context.h"
+#include "sim/world_config.h"
+
+namespace cogrec::training {
+
+// Randomized cluttered tables rendered on the bench, to score the segmentation on scenes no
+// parameter was chosen on (issue 12: "measurement that no one can tune to by accident").
+enum class ClutterArrangement {
+  kApart,      // objects stand at least 3 cm apart
+  kTouching,   // objects stand in pairs, side by side 2 mm apart, turned alike
+  kOcclusion,  // objects stand in pairs, one behind the other as the camera sees them
+  kImageEdge,  // apart, with the camera turned so that the table runs off the image's side
+};
+const char* ToString(ClutterArrangement arrangement);
+
+struct ClutterViewParams {
+  int views = 40;
+  unsigned seed = 1;
+  // Objects drawn for a table (fewer stand when the table is full).
+  int min_objects = 3;
+  int max_objects = 15;
+  // View k has arrangement arrangements[k % size].
+  std::vector<ClutterArrangement> arrangements = {
+      ClutterArrangement::kApart, ClutterArrangement::kTouching, ClutterArrangement::kOcclusion,
+      ClutterArrangement::kImageEdge};
+  // Objects with fewer visible pixels with depth than this are not asked for [px].
+  int min_object_pixels = 300;
+  sim::GlContextKind context = sim::GlContextKind::kOsmesa;
+
+  // False with a message naming the field when a value is out of range.
+  bool IsValid(std::string* error) const;
+};
+
+struct ClutterView {
+  int index = 0;
+  ClutterArrangement arrangement = ClutterArrangement::kApart;
+  int objects_placed = 0;
+  BasePose2d base;
+  double pan_rad = 0.0, tilt_rad = 0.0;
+  recognition::SegmentationScore score;
+};
+
+// One randomized view: its world and where the robot looks from.
+struct ClutterScene {
+  sim::WorldConfig world;
+  ClutterArrangement arrangement = ClutterArrangement::kApart;
+  BasePose2d base;
+  double pan_rad = 0.0;
+  Eigen::Vector3d aim_W = Eigen::Vector3d::Zero();  // the camera's tilt aims it here
+};
+
+// Draws the worlds of the views: `base`'s room, lights and robot; one table of random size and
+// height in the middle of the room, with random catalogue objects arranged as the view's
+// arrangement says. Everything of view k is drawn from (params.seed, k).
+class ClutterGenerator {
+ public:
+  // Reads base's catalogue and its meshes' footprints. Throws InputError for invalid params or
+  // files.
+  ClutterGenerator(sim::WorldConfig base, ClutterViewParams params);
+  // attempt > 0 draws another world for the same view (when the physics rejected one).
+  ClutterScene Make(int index, int attempt = 0) const;
+
+  struct Footprint {
+    std::string model;
+    double half_x_m = 0.0, half_y_m = 0.0;  // half extents of the mesh's bounds in its frame
+    double Radius() const;
+  };
+
+ private:
+  sim::WorldConfig base_;
+  ClutterViewParams params_;
+  std::vector<Footprint> footprints_;
+};
+
+// Renders params.views views (each its own world, settled by the physics) and scores the front
+// end's segments against the rendered labels. Throws InputError for invalid params or files.
+std::vector<ClutterView> EvaluateClutterSegmentation(
+    const sim::WorldConfig& base, const ClutterViewParams& params,
+    const recognition::FrontEndParams& front_end = {});
+
+}  // namespace cogrec::training
