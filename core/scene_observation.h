@@ -40,6 +40,10 @@ struct ObservedObject {
   std::string best_match;        // catalogue object with the highest posterior
   double best_posterior = 0.0;
   double target_posterior = 0.0;  // posterior that this is the searched target
+  // Whether the errand follows it up as possibly the target: the belief gives its cells its
+  // target posterior as their mass. Otherwise it is registered as "not the target", and its
+  // cells keep a share of their probability that its target posterior sets (search/belief_update.h).
+  bool candidate = false;
   bool occluded = false;          // has occlusion boundary cells
 };
 

@@ -61,9 +61,10 @@ class FusedPosteriors {
       ObservedObject& observed = result->observation.objects[object.id - 1];
       observed.best_match = tracker_.objects()[object.best_model];
       observed.best_posterior = track.posteriors[object.best_model];
-      const double target = track.posteriors[target_];
-      observed.target_posterior = target >= candidate_min_posterior_ ? target : 0.0;
-      if (observed.target_posterior > best_posterior) {
+      // Non-candidates keep their small posterior: the search lowers their cells by it.
+      observed.target_posterior = track.posteriors[target_];
+      observed.candidate = observed.target_posterior >= candidate_min_posterior_;
+      if (observed.candidate && observed.target_posterior > best_posterior) {
         best_posterior = observed.target_posterior;
         best = static_cast<int>(k);
       }

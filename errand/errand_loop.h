@@ -31,7 +31,8 @@ struct ErrandInputs {
 
 struct ErrandParams {
   // Objects whose fused target posterior is below this are shared with the search as "not the
-  // target" (their cells cannot hold it); above it they are candidates whose posterior the belief
+  // target", with that posterior (the belief lowers their cells by it, down to
+  // search.belief.not_target_floor); above it they are candidates whose posterior the belief
   // takes as the mass of their cells.
   double candidate_min_posterior = 0.05;
   // Carrying each physical object's posterior from look to look (paper section 2.3).

@@ -169,7 +169,7 @@ cv::Mat DrawBeliefMap(const LookRecord& look, const search::SearchWorld& world,
   TopDownView view(world, 250.0);
   view.DrawBelief(look.search.space(), look.summary.occluded_in_view);
   for (const search::ObjectRegistry::Entry& entry : look.search.registry().entries()) {
-    const bool candidate = entry.object.target_posterior > 0.0;
+    const bool candidate = entry.object.candidate;
     view.DrawBox(entry.box, candidate ? kYellow : kBlue, candidate ? 2 : 1);
   }
   view.DrawCamera(camera, look.step.base, look.step.X_WC, kGreen,

@@ -53,6 +53,106 @@ class SeenSurface {
   std::vector<char> seen_;
 };
 
+// An upright box with its axis-aligned bounds, which reject most cells before Contains()
+// rotates them into the box frame.
+class BoundedBox {
+ public:
+  explicit BoundedBox(const Box3d& box) : box_(box) {
+    const double c = std::abs(std::cos(box.yaw_rad)), s = std::abs(std::sin(box.yaw_rad));
+    const Eigen::Vector3d half(0.5 * (c * box.size_m.x() + s * box.size_m.y()),
+                               0.5 * (s * box.size_m.x() + c * box.size_m.y()),
+                               0.5 * box.size_m.z());
+    lo_ = box.center_W - half;
+    hi_ = box.center_W + half;
+  }
+  const Box3d& box() const { return box_; }
+  bool Contains(const Eigen::Vector3d& q) const {
+    if ((q.array() < lo_.array()).any() || (q.array() > hi_.array()).any()) return false;
+    return box_.Contains(q);
+  }
+
+ private:
+  Box3d box_;
+  Eigen::Vector3d lo_, hi_;
+};
+
+// This look's candidates, the objects that may be the target; the best goes into the summary.
+struct LookCandidates {
+  std::vector<BoundedBox> boxes;
+  std::vector<double> posterior;
+};
+
+LookCandidates CandidatesOf(const SceneObservation& observation, LookSummary* summary) {
+  LookCandidates candidates;
+  for (std::size_t i = 0; i < observation.objects.size(); ++i) {
+    const ObservedObject& o = observation.objects[i];
+    if (!o.candidate) continue;
+    candidates.boxes.emplace_back(BoxOf(o));
+    candidates.posterior.push_back(std::clamp(o.target_posterior, 0.0, 1.0));
+    if (o.target_posterior > summary->best_candidate_posterior) {
+      summary->best_candidate_posterior = o.target_posterior;
+      summary->best_candidate = static_cast<int>(i);
+    }
+  }
+  return candidates;
+}
+
+// Whether a cell in view (d > 0) and not hidden by a registered box is seen: its line of sight,
+// continued to the context's plane, ends on bare surface seen in this look, beyond the context,
+// or on a registered box (`boxes`, then this look's candidates) behind the cell.
+bool LineOfSightSeen(const Eigen::Vector3d& q, double base_z_m, const Eigen::Vector3d& camera_W,
+                     const std::vector<SeenSurface>& surfaces, const std::vector<BoundedBox>& boxes,
+                     const LookCandidates& candidates) {
+  const SeenSurface* surface = nullptr;
+  for (const SeenSurface& s : surfaces) {
+    if (std::abs(s.height_m() - base_z_m) < 0.05) surface = &s;
+  }
+  if (surface == nullptr || !surface->has_points() || camera_W.z() <= q.z()) return true;
+  const double t = (camera_W.z() - surface->height_m()) / (camera_W.z() - q.z());
+  const Eigen::Vector2d hit = camera_W.head<2>() + t * (q - camera_W).head<2>();
+  if (!surface->InsideHull(hit) || surface->Seen(hit)) return true;
+  const Eigen::Vector3d hit_W(hit.x(), hit.y(), surface->height_m());
+  auto ends_on = [&](const Box3d& box) {
+    return box.FootprintContains(hit) || SegmentHitsBox(q, hit_W, box);
+  };
+  for (const BoundedBox& b : boxes) {
+    if (ends_on(b.box())) return true;
+  }
+  for (const BoundedBox& b : candidates.boxes) {
+    if (ends_on(b.box())) return true;
+  }
+  return false;
+}
+
+// Renormalises p in place: each candidate's cells share its posterior, the other cells (their
+// sum `rest`) the remainder. False when no cell can hold the target.
+bool FoldInCandidates(const LookCandidates& candidates, const std::vector<int>& candidate_of,
+                      double rest, std::vector<double>* p) {
+  std::vector<int> cells(candidates.boxes.size(), 0);
+  for (int k : candidate_of) {
+    if (k >= 0) ++cells[k];
+  }
+  double total = 0.0;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (cells[k] > 0) total += candidates.posterior[k];
+  }
+  if (rest <= 0.0 && total <= 0.0) return false;
+  const double mass = rest > 0.0 ? std::min(total, 1.0) : 1.0;
+  for (std::size_t c = 0; c < p->size(); ++c) {
+    const int k = candidate_of[c];
+    if (k >= 0) {
+      (*p)[c] = mass * candidates.posterior[k] / total / cells[k];
+    } else if (rest > 0.0) {
+      (*p)[c] *= (1.0 - mass) / rest;
+    }
+  }
+  // Guard the sum against rounding.
+  double sum = 0.0;
+  for (double v : *p) sum += v;
+  for (double& v : *p) v /= sum;
+  return true;
+}
+
 }  // namespace
 
 Box3d BoxOf(const ObservedObject& object) {
@@ -64,19 +164,24 @@ Box3d BoxOf(const ObservedObject& object) {
 }
 
 void ObjectRegistry::Register(const std::vector<ObservedObject>& objects) {
+  std::vector<Entry> added;
   for (const ObservedObject& object : objects) {
     if (!(object.width_m > 0.0 && object.depth_m > 0.0 && object.height_m > 0.0)) {
       throw InputError("observation: object " + std::to_string(object.id) +
                        ": width, depth and height must be positive metres");
     }
-    const Box3d box = BoxOf(object);
-    std::erase_if(entries_, [&](const Entry& e) {
-      return e.object.context_id == object.context_id &&
-             (e.box.FootprintContains(box.center_W.head<2>()) ||
-              box.FootprintContains(e.box.center_W.head<2>()));
-    });
-    entries_.push_back({object, box});
+    added.push_back({object, BoxOf(object)});
   }
+  // Only earlier looks' boxes are replaced: one look's segments are distinct objects, even where
+  // a loose box (a segment glued to its neighbour) holds another's centre.
+  for (const Entry& a : added) {
+    std::erase_if(entries_, [&](const Entry& e) {
+      return e.object.context_id == a.object.context_id &&
+             (e.box.FootprintContains(a.box.center_W.head<2>()) ||
+              a.box.FootprintContains(e.box.center_W.head<2>()));
+    });
+  }
+  entries_.insert(entries_.end(), added.begin(), added.end());
 }
 
 std::vector<Box3d> ObjectRegistry::Boxes() const {
@@ -85,136 +190,93 @@ std::vector<Box3d> ObjectRegistry::Boxes() const {
   return boxes;
 }
 
-LookSummary ApplyLook(const SceneObservation& observation, const std::vector<double>& d,
-                      const ObjectRegistry& registry, const OcclusionMap& occlusion,
-                      const CameraModel& camera, SearchSpace* space) {
-  COGREC_CHECK(static_cast<int>(d.size()) == space->cell_count(), "ApplyLook: d has wrong size");
-  LookSummary summary;
-  // Candidates: objects of this look that may be the target.
-  std::vector<Box3d> candidates;
-  std::vector<double> candidate_posterior;
-  for (std::size_t i = 0; i < observation.objects.size(); ++i) {
-    const ObservedObject& o = observation.objects[i];
-    if (o.target_posterior <= 0.0) continue;
-    candidates.push_back(BoxOf(o));
-    candidate_posterior.push_back(std::min(1.0, o.target_posterior));
-    if (o.target_posterior > summary.best_candidate_posterior) {
-      summary.best_candidate_posterior = o.target_posterior;
-      summary.best_candidate = static_cast<int>(i);
+bool BeliefParams::IsValid(std::string* error) const {
+  if (!(not_target_floor > 0.0 && not_target_floor < 1.0)) {
+    *error = "belief.not_target_floor: must be in (0, 1)";
+    return false;
+  }
+  return true;
+}
+
+std::vector<double> RegistryFactors(const ObjectRegistry& registry, const SearchSpace& space,
+                                    const BeliefParams& params) {
+  std::vector<BoundedBox> candidates, others;
+  std::vector<double> share;
+  for (const ObjectRegistry::Entry& e : registry.entries()) {
+    if (e.object.candidate) {
+      candidates.emplace_back(e.box);
+    } else {
+      others.emplace_back(e.box);
+      share.push_back(std::max(params.not_target_floor, std::min(1.0, e.object.target_posterior)));
     }
   }
-  std::vector<Box3d> objects;
+  std::vector<double> factor(space.cell_count(), 1.0);
+  for (int c = 0; c < space.cell_count() && !others.empty(); ++c) {
+    const Eigen::Vector3d q = space.CellCenter(c);
+    for (std::size_t b = 0; b < others.size(); ++b) {
+      if (others[b].Contains(q)) factor[c] = std::min(factor[c], share[b]);
+    }
+    if (factor[c] < 1.0 &&
+        std::any_of(candidates.begin(), candidates.end(),
+                    [&](const BoundedBox& box) { return box.Contains(q); })) {
+      factor[c] = 1.0;
+    }
+  }
+  return factor;
+}
+
+LookSummary ApplyLook(const SceneObservation& observation, const std::vector<double>& d,
+                      const ObjectRegistry& registry, const OcclusionMap& occlusion,
+                      const CameraModel& camera, SearchSpace* space, const BeliefParams& params) {
+  COGREC_CHECK(static_cast<int>(d.size()) == space->cell_count(), "ApplyLook: d has wrong size");
+  LookSummary summary;
+  const LookCandidates candidates = CandidatesOf(observation, &summary);
+  std::vector<BoundedBox> objects;
   for (const auto& e : registry.entries()) {
-    if (e.object.target_posterior <= 0.0) objects.push_back(e.box);
+    if (!e.object.candidate) objects.emplace_back(e.box);
   }
-  std::vector<Eigen::Vector3d> object_lo, object_hi;
-  for (const Box3d& box : objects) {
-    const double c = std::abs(std::cos(box.yaw_rad)), s = std::abs(std::sin(box.yaw_rad));
-    const Eigen::Vector3d half(0.5 * (c * box.size_m.x() + s * box.size_m.y()),
-                               0.5 * (s * box.size_m.x() + c * box.size_m.y()),
-                               0.5 * box.size_m.z());
-    object_lo.push_back(box.center_W - half);
-    object_hi.push_back(box.center_W + half);
-  }
+  std::vector<double> factor = RegistryFactors(registry, *space, params);
   std::vector<SeenSurface> surfaces;
   for (const ContextObservation& context : observation.contexts) surfaces.emplace_back(context);
 
   const Eigen::Vector3d camera_W = observation.X_WC.translation();
-  const std::vector<double>& p_old = space->p();
-  std::vector<double> p(p_old.size(), 0.0);
-  std::vector<int> candidate_of(p_old.size(), -1);
+  const std::vector<double>& look_p = space->look_p();
+  std::vector<double> p(look_p.size(), 0.0);
+  std::vector<int> candidate_of(look_p.size(), -1);
   double before = 0.0, after = 0.0;
   for (int c = 0; c < space->cell_count(); ++c) {
     const Eigen::Vector3d q = space->CellCenter(c);
-    bool in_object = false;
-    for (std::size_t b = 0; b < objects.size(); ++b) {
-      // Axis-aligned bounds first: Contains() rotates into the box frame.
-      if ((q.array() < object_lo[b].array()).any() || (q.array() > object_hi[b].array()).any()) {
-        continue;
-      }
-      if (objects[b].Contains(q)) {
-        in_object = true;
-        break;
-      }
-    }
-    if (in_object) {
-      ++summary.inside_objects;
-      continue;
-    }
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      if (candidates[k].Contains(q)) candidate_of[c] = static_cast<int>(k);
+    for (std::size_t k = 0; k < candidates.boxes.size(); ++k) {
+      if (candidates.boxes[k].Contains(q)) candidate_of[c] = static_cast<int>(k);
     }
     if (candidate_of[c] >= 0) {
       ++summary.candidate_cells;
+      factor[c] = 1.0;
       continue;
     }
-    before += p_old[c];
-    bool seen = d[c] > 0.0;
-    if (seen && !surfaces.empty()) {
-      // The line of sight through the cell, continued to the context's plane.
-      const SeenSurface* surface = nullptr;
-      for (const SeenSurface& s : surfaces) {
-        if (std::abs(s.height_m() - space->columns()[c / space->cells_per_column()].base_z_m) <
-            0.05) {
-          surface = &s;
-        }
-      }
-      if (surface != nullptr && surface->has_points() && camera_W.z() > q.z()) {
-        const double t = (camera_W.z() - surface->height_m()) / (camera_W.z() - q.z());
-        const Eigen::Vector2d hit = camera_W.head<2>() + t * (q - camera_W).head<2>();
-        seen = !surface->InsideHull(hit) || surface->Seen(hit);
-        // Otherwise seen only when the line of sight ends on a registered box behind the cell.
-        const Eigen::Vector3d hit_W(hit.x(), hit.y(), surface->height_m());
-        for (std::size_t b = 0; b < objects.size() && !seen; ++b) {
-          seen = objects[b].FootprintContains(hit) || SegmentHitsBox(q, hit_W, objects[b]);
-        }
-        for (std::size_t b = 0; b < candidates.size() && !seen; ++b) {
-          seen = candidates[b].FootprintContains(hit) || SegmentHitsBox(q, hit_W, candidates[b]);
-        }
-      }
-    }
-    if (seen) {
+    const double prior = look_p[c] * factor[c];
+    before += prior;
+    if (factor[c] < 1.0) {
+      ++summary.inside_objects;
+      p[c] = prior;
+    } else if (d[c] > 0.0 &&
+               LineOfSightSeen(q, space->columns()[c / space->cells_per_column()].base_z_m,
+                               camera_W, surfaces, objects, candidates)) {
       ++summary.seen_empty;
-      p[c] = p_old[c] * (1.0 - d[c]);
+      p[c] = prior * (1.0 - d[c]);
     } else {
       ++summary.occluded;
       if (InViewAndRange(camera, observation.X_WC, q)) summary.occluded_in_view.push_back(c);
-      p[c] = p_old[c];
+      p[c] = prior;
     }
     after += p[c];
   }
   summary.missed_mass = before > 0.0 ? after / before : 0.0;
-  // Mass of the candidates' cells: each candidate's posterior, shared among its cells.
-  std::vector<int> candidate_cells(candidates.size(), 0);
-  for (int k : candidate_of) {
-    if (k >= 0) ++candidate_cells[k];
-  }
-  double candidate_mass = 0.0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (candidate_cells[k] > 0) candidate_mass += candidate_posterior[k];
-  }
-  if (after <= 0.0 && candidate_mass <= 0.0) {
+  if (!FoldInCandidates(candidates, candidate_of, after, &p)) {
     summary.missed_mass = 0.0;
     return summary;
   }
-  candidate_mass = after > 0.0 ? std::min(candidate_mass, 1.0) : 1.0;
-  double total_candidates = 0.0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    if (candidate_cells[k] > 0) total_candidates += candidate_posterior[k];
-  }
-  for (int c = 0; c < space->cell_count(); ++c) {
-    if (candidate_of[c] >= 0) {
-      const int k = candidate_of[c];
-      p[c] = candidate_mass * candidate_posterior[k] / total_candidates / candidate_cells[k];
-    } else if (after > 0.0) {
-      p[c] *= (1.0 - candidate_mass) / after;
-    }
-  }
-  // Guard the sum against rounding before handing it back.
-  double sum = 0.0;
-  for (double v : p) sum += v;
-  for (double& v : p) v /= sum;
-  space->SetP(std::move(p));
+  space->SetP(std::move(p), factor);
   return summary;
 }
 

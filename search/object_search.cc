@@ -124,7 +124,8 @@ LookSummary ObjectSearch::Update(const Action& action, const SceneObservation& o
   const std::vector<double> d = DetectionProbabilities(space_, occlusion_.get(), detection_,
                                                        algorithm_, light_, camera_,
                                                        observation.X_WC);
-  const LookSummary summary = ApplyLook(observation, d, registry_, *occlusion_, camera_, &space_);
+  const LookSummary summary = ApplyLook(observation, d, registry_, *occlusion_, camera_, &space_,
+                                        params_.belief);
   ++looks_;
   if (action.standing >= 0 && action.standing < static_cast<int>(actions_.cells().size())) {
     used_grid_cells_.push_back(actions_.cells()[action.standing].grid_cell);

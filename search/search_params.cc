@@ -42,6 +42,7 @@ bool SearchParams::IsValid(std::string* error) const {
   if (action_space.pans_rad.empty()) return fail("action_space.pans_deg: must not be empty");
   if (action_space.tilts_rad.empty()) return fail("action_space.tilts_deg: must not be empty");
   if (occlusion.azimuth_sectors < 1) return fail("occlusion.azimuth_sectors: must be at least 1");
+  if (!belief.IsValid(error)) return false;
   if (!(utility.travel_cost_per_m >= 0.0)) return fail("utility.travel_cost_per_m: must be >= 0");
   if (utility.coarse_stride < 1) return fail("utility.coarse_stride: must be at least 1");
   if (utility.refine_count < 1) return fail("utility.refine_count: must be at least 1");
@@ -89,6 +90,11 @@ SearchParams ReadSearchParams(const YamlReader& top) {
   params.occlusion.azimuth_sectors =
       occlusion.Integer("azimuth_sectors", params.occlusion.azimuth_sectors);
   occlusion.Finish();
+
+  const YamlReader belief = top.OptionalMap("belief");
+  params.belief.not_target_floor =
+      belief.PositiveNumber("not_target_floor", params.belief.not_target_floor);
+  belief.Finish();
 
   const YamlReader utility = top.OptionalMap("utility");
   params.utility.travel_cost_per_m =

@@ -6,6 +6,7 @@
 
 #include "core/yaml_reader.h"
 #include "search/action_space.h"
+#include "search/belief_update.h"
 #include "search/occlusion.h"
 #include "search/search_space.h"
 
@@ -49,6 +50,7 @@ struct SearchParams {
   SearchSpaceParams search_space;
   ActionSpaceParams action_space;
   OcclusionParams occlusion;
+  BeliefParams belief;
   UtilityParams utility;
   StopParams stop;
   RandomPlannerParams random;

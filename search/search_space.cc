@@ -69,6 +69,7 @@ SearchSpace SearchSpace::Build(const SearchWorld& world, const TargetPrior& targ
     space.min_W_ = space.min_W_.cwiseMin(lo);
     space.max_W_ = space.max_W_.cwiseMax(hi);
   }
+  space.look_p_ = space.p_;
   return space;
 }
 
@@ -92,12 +93,15 @@ int SearchSpace::CellAt(const Eigen::Vector3d& p_W) const {
   return -1;
 }
 
-void SearchSpace::SetP(std::vector<double> p) {
-  COGREC_CHECK(p.size() == p_.size(), "SearchSpace::SetP: wrong number of cells");
+void SearchSpace::SetP(std::vector<double> p, const std::vector<double>& factor) {
+  COGREC_CHECK(p.size() == p_.size() && factor.size() == p_.size(),
+               "SearchSpace::SetP: wrong number of cells");
   double sum = 0.0;
-  for (double v : p) {
-    COGREC_CHECK(v >= 0.0 && std::isfinite(v), "SearchSpace::SetP: p must be non-negative");
-    sum += v;
+  for (std::size_t c = 0; c < p.size(); ++c) {
+    COGREC_CHECK(p[c] >= 0.0 && std::isfinite(p[c]), "SearchSpace::SetP: p must be non-negative");
+    COGREC_CHECK(factor[c] > 0.0 && factor[c] <= 1.0, "SearchSpace::SetP: factor must be in (0, 1]");
+    look_p_[c] = p[c] / factor[c];
+    sum += p[c];
   }
   COGREC_CHECK(std::abs(sum - 1.0) < 1e-6, "SearchSpace::SetP: p must sum to 1");
   p_ = std::move(p);

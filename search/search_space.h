@@ -49,8 +49,13 @@ class SearchSpace {
 
   const std::vector<double>& p() const { return p_; }
   double p(int cell) const { return p_[cell]; }
-  // Sets p; it must have cell_count() entries, be non-negative and sum to 1 (aborts otherwise).
-  void SetP(std::vector<double> p);
+  // The belief from the looks alone, before the registry's "not the target" factors f(c) in
+  // (0, 1]: p(c) = look_p(c) f(c) / sum. Kept apart so that a box registered again differently
+  // gives its cells their probability back (belief_update.h). Not normalised.
+  const std::vector<double>& look_p() const { return look_p_; }
+  // Sets p, which must have cell_count() entries, be non-negative and sum to 1, and look_p =
+  // p / factor, each factor in (0, 1] (aborts otherwise).
+  void SetP(std::vector<double> p, const std::vector<double>& factor);
   // The most probable cell.
   int MostLikelyCell() const;
   // Axis-aligned bounds of all cells [m].
@@ -63,6 +68,7 @@ class SearchSpace {
   int cells_per_column_ = 0;
   std::vector<Column> columns_;
   std::vector<double> p_;
+  std::vector<double> look_p_;
   Eigen::Vector3d min_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d max_W_ = Eigen::Vector3d::Zero();
   // Column lookup per table: grid origin, counts, and column index or -1.

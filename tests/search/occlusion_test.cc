@@ -115,7 +115,8 @@ TEST(SearchOcclusionMapTest, DetectionIsZeroForEveryCellBehindABox) {
   int behind = 0, seen = 0;
   for (int c = 0; c < space.cell_count(); ++c) {
     const Eigen::Vector3d p = space.CellCenter(c);
-    // Cells inside the box hold no probability (ApplyLook zeroes them); only those behind count.
+    // Cells inside the box are the box's (ApplyLook lowers them by its registration, it does not
+    // look at them); only those behind count.
     if (box.Contains(p)) continue;
     if (IsOccludedExact(p, X_WC.translation(), {box})) {
       ++behind;

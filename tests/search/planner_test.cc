@@ -141,7 +141,10 @@ PlanStatus RunSearch(const std::string& planner, int* looks) {
     search.SetRobotPose(plan.action.base);
     SceneObservation look = SynthesizeObservation(PaperRoom(), boxes, camera, plan.X_WC);
     for (ObservedObject& o : look.objects) {
-      if (o.id == static_cast<int>(boxes.size())) o.target_posterior = 0.95;
+      if (o.id == static_cast<int>(boxes.size())) {
+        o.target_posterior = 0.95;
+        o.candidate = true;
+      }
     }
     search.Update(plan.action, look);
   }
@@ -179,6 +182,7 @@ TEST(SearchLoopTest, AnUnconfirmedCandidateKeepsTheSearchGoing) {
         SynthesizeObservation(PaperRoom(), SlotBoxes(), camera, FirstLook(camera, &first));
     ASSERT_FALSE(look.objects.empty());
     look.objects.front().target_posterior = candidate;
+    look.objects.front().candidate = candidate > 0.0;
     search.Update(first, look);
     // Too little unseen mass by itself; with the candidate's 0.5 enough.
     ASSERT_LT(search.remaining_mass(), 0.6);
