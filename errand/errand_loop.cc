@@ -42,13 +42,13 @@ class FusedPosteriors {
   // target_posterior of every observed object; returns the index of the most likely target
   // among the objects, or -1.
   int Fuse(recognition::RecognitionResult* result) {
-    std::vector<Eigen::Vector3d> positions;
+    std::vector<ObservedObject> boxes;
     std::vector<recognition::FeatureLikelihoods> likelihoods;
     for (const recognition::RecognizedObject& object : result->objects) {
-      positions.push_back(result->observation.objects[object.id - 1].center_W);
+      boxes.push_back(result->observation.objects[object.id - 1]);
       likelihoods.push_back(object.likelihoods);
     }
-    const std::vector<int> tracks = tracker_.Update(positions, likelihoods);
+    const std::vector<int> tracks = tracker_.Update(boxes, likelihoods);
     int best = -1;
     double best_posterior = 0.0;
     for (std::size_t k = 0; k < result->objects.size(); ++k) {

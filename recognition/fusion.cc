@@ -59,6 +59,65 @@ double PosteriorUnchecked(int i, const FeatureLikelihoods& likelihoods, double p
   return 1.0 / (1.0 + numerator / denominator);
 }
 
+// The corners of an object's footprint in W, counter-clockwise.
+std::vector<Eigen::Vector2d> Footprint(const ObservedObject& o) {
+  const Eigen::Vector2d c = o.center_W.head<2>();
+  const Eigen::Vector2d hx =
+      0.5 * o.width_m * Eigen::Vector2d(std::cos(o.yaw_rad), std::sin(o.yaw_rad));
+  const Eigen::Vector2d hy =
+      0.5 * o.depth_m * Eigen::Vector2d(-std::sin(o.yaw_rad), std::cos(o.yaw_rad));
+  return {c - hx - hy, c + hx - hy, c + hx + hy, c - hx + hy};
+}
+
+// The part of the convex polygon `polygon` inside the convex counter-clockwise `clip`
+// (Sutherland-Hodgman: clipped by each edge's half-plane in turn).
+std::vector<Eigen::Vector2d> ClipConvex(std::vector<Eigen::Vector2d> polygon,
+                                        const std::vector<Eigen::Vector2d>& clip) {
+  for (std::size_t i = 0; i < clip.size() && !polygon.empty(); ++i) {
+    const Eigen::Vector2d a = clip[i], edge = clip[(i + 1) % clip.size()] - a;
+    auto left = [&](const Eigen::Vector2d& p) {
+      return edge.x() * (p - a).y() - edge.y() * (p - a).x();
+    };
+    std::vector<Eigen::Vector2d> inside;
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      const Eigen::Vector2d& p = polygon[k];
+      const Eigen::Vector2d& q = polygon[(k + 1) % polygon.size()];
+      const double lp = left(p), lq = left(q);
+      if (lp >= 0.0) inside.push_back(p);
+      if ((lp >= 0.0) != (lq >= 0.0)) inside.push_back(p + lp / (lp - lq) * (q - p));
+    }
+    polygon = std::move(inside);
+  }
+  return polygon;
+}
+
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double twice = 0.0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const Eigen::Vector2d& p = polygon[k];
+    const Eigen::Vector2d& q = polygon[(k + 1) % polygon.size()];
+    twice += p.x() * q.y() - p.y() * q.x();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+double VolumeM3(const ObservedObject& o) { return o.width_m * o.depth_m * o.height_m; }
+
+// How a candidate's box stands to a track's.
+struct BoxMatch {
+  double iou = 0.0;
+  double overlap = 0.0;       // shared volume over the smaller box's
+  double track_inside = 0.0;  // shared volume over the track's box's
+  double volume_ratio = 1.0;  // larger over smaller
+};
+
+BoxMatch MatchBoxes(const ObservedObject& candidate, const ObservedObject& track) {
+  const double shared = BoxOverlapM3(candidate, track);
+  const double vc = VolumeM3(candidate), vt = VolumeM3(track);
+  return {shared / (vc + vt - shared), shared / std::min(vc, vt), shared / vt,
+          std::max(vc, vt) / std::min(vc, vt)};
+}
+
 }  // namespace
 
 double Posterior(int i, const FeatureLikelihoods& likelihoods, double prior_i) {
@@ -101,12 +160,24 @@ double ScaleTowardHalf(double likelihood, double confidence) {
   return 0.5 + confidence * (likelihood - 0.5);
 }
 
+double BoxOverlapM3(const ObservedObject& a, const ObservedObject& b) {
+  const double top = std::min(a.center_W.z() + 0.5 * a.height_m, b.center_W.z() + 0.5 * b.height_m);
+  const double bottom =
+      std::max(a.center_W.z() - 0.5 * a.height_m, b.center_W.z() - 0.5 * b.height_m);
+  if (top <= bottom) return 0.0;
+  return (top - bottom) * PolygonArea(ClipConvex(Footprint(a), Footprint(b)));
+}
+
 bool CandidateTrackerParams::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
     if (error != nullptr) *error = message;
     return false;
   };
-  if (!(match_radius_m > 0.0)) return fail("match_radius_m: must be positive");
+  if (!(min_overlap > 0.0 && min_overlap <= 1.0)) return fail("min_overlap: must be in (0, 1]");
+  if (!(max_volume_ratio >= 1.0)) return fail("max_volume_ratio: must be at least 1");
+  if (!(merge_min_overlap > 0.0 && merge_min_overlap <= 1.0)) {
+    return fail("merge_min_overlap: must be in (0, 1]");
+  }
   if (!(min_prior >= 0.0 && min_prior < 0.5)) return fail("min_prior: must be in [0, 0.5)");
   return true;
 }
@@ -119,11 +190,44 @@ CandidateTracker::CandidateTracker(std::vector<std::string> objects,
   if (!params.IsValid(&error)) throw InputError("CandidateTrackerParams: " + error);
 }
 
-std::vector<int> CandidateTracker::Update(const std::vector<Eigen::Vector3d>& p_W,
+std::vector<int> CandidateTracker::Update(const std::vector<ObservedObject>& candidates,
                                           const std::vector<FeatureLikelihoods>& likelihoods) {
-  if (p_W.size() != likelihoods.size()) {
-    throw InputError("CandidateTracker::Update: " + std::to_string(p_W.size()) + " positions for " +
-                     std::to_string(likelihoods.size()) + " likelihood sets");
+  CheckInput(candidates, likelihoods);
+  const std::vector<int> track_of = MatchTracks(candidates);
+  std::vector<int> ids(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    std::vector<double> priors;
+    int t = track_of[c];
+    if (t < 0) {
+      TrackedCandidate& fresh = tracks_.emplace_back();
+      fresh.id = static_cast<int>(tracks_.size());
+      t = static_cast<int>(tracks_.size()) - 1;
+      priors.assign(objects_.size(), initial_prior());
+    } else {
+      for (double p : tracks_[t].posteriors) {
+        priors.push_back(std::clamp(p, params_.min_prior, 1.0 - params_.min_prior));
+      }
+    }
+    TrackedCandidate& track = tracks_[t];
+    track.posteriors = Posteriors(likelihoods[c], priors);
+    track.object = candidates[c];
+    ++track.looks;
+    ids[c] = track.id;
+  }
+  return ids;
+}
+
+void CandidateTracker::CheckInput(const std::vector<ObservedObject>& candidates,
+                                  const std::vector<FeatureLikelihoods>& likelihoods) const {
+  if (candidates.size() != likelihoods.size()) {
+    throw InputError("CandidateTracker::Update: " + std::to_string(candidates.size()) +
+                     " candidates for " + std::to_string(likelihoods.size()) + " likelihood sets");
+  }
+  for (const ObservedObject& o : candidates) {
+    if (!(o.width_m > 0.0 && o.depth_m > 0.0 && o.height_m > 0.0)) {
+      throw InputError("CandidateTracker::Update: object " + std::to_string(o.id) +
+                       ": width, depth and height must be positive metres");
+    }
   }
   for (const FeatureLikelihoods& l : likelihoods) {
     if (l.objects != objects_) {
@@ -131,46 +235,32 @@ std::vector<int> CandidateTracker::Update(const std::vector<Eigen::Vector3d>& p_
     }
     CheckLikelihoods(l);
   }
+}
 
-  // Closest (candidate, track) pairs within the radius are matched first, one to one.
+std::vector<int> CandidateTracker::MatchTracks(
+    const std::vector<ObservedObject>& candidates) const {
+  // (-iou, candidate, track) of the pairs alike enough, best first, and the tracks each
+  // candidate holds.
   std::vector<std::tuple<double, int, int>> pairs;
-  for (std::size_t c = 0; c < p_W.size(); ++c) {
+  std::vector<int> holds(candidates.size(), 0);
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
-      const double d = (p_W[c] - tracks_[t].p_W).norm();
-      if (d <= params_.match_radius_m) {
-        pairs.emplace_back(d, static_cast<int>(c), static_cast<int>(t));
+      const BoxMatch m = MatchBoxes(candidates[c], tracks_[t].object);
+      if (m.track_inside >= params_.merge_min_overlap) ++holds[c];
+      if (m.overlap >= params_.min_overlap && m.volume_ratio <= params_.max_volume_ratio) {
+        pairs.emplace_back(-m.iou, static_cast<int>(c), static_cast<int>(t));
       }
     }
   }
   std::sort(pairs.begin(), pairs.end());
-  std::vector<int> track_of(p_W.size(), -1);
+  std::vector<int> track_of(candidates.size(), -1);
   std::vector<bool> track_taken(tracks_.size(), false);
-  for (const auto& [d, c, t] : pairs) {
-    if (track_of[c] >= 0 || track_taken[t]) continue;
+  for (const auto& [negative_iou, c, t] : pairs) {
+    if (holds[c] >= 2 || track_of[c] >= 0 || track_taken[t]) continue;
     track_of[c] = t;
     track_taken[t] = true;
   }
-
-  std::vector<int> ids(p_W.size());
-  for (std::size_t c = 0; c < p_W.size(); ++c) {
-    std::vector<double> priors;
-    if (track_of[c] < 0) {
-      TrackedCandidate& fresh = tracks_.emplace_back();
-      fresh.id = static_cast<int>(tracks_.size());
-      track_of[c] = static_cast<int>(tracks_.size()) - 1;
-      priors.assign(objects_.size(), initial_prior());
-    } else {
-      for (double p : tracks_[track_of[c]].posteriors) {
-        priors.push_back(std::clamp(p, params_.min_prior, 1.0 - params_.min_prior));
-      }
-    }
-    TrackedCandidate& track = tracks_[track_of[c]];
-    track.posteriors = Posteriors(likelihoods[c], priors);
-    track.p_W = (track.p_W * track.looks + p_W[c]) / (track.looks + 1.0);
-    ++track.looks;
-    ids[c] = track.id;
-  }
-  return ids;
+  return track_of;
 }
 
 const TrackedCandidate& CandidateTracker::track(int id) const {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "core/scene_observation.h"
+
 namespace cogrec::recognition {
 
 // Bayesian fusion of feature likelihoods (paper section 2.3, equation (1)).
@@ -43,9 +45,16 @@ std::vector<double> Posteriors(const FeatureLikelihoods& likelihoods,
 double ScaleTowardHalf(double likelihood, double confidence);
 
 struct CandidateTrackerParams {
-  // A candidate is the same physical object as a tracked one whose position is within this
-  // distance in the world frame W [m].
-  double match_radius_m = 0.05;
+  // A candidate may be the same physical object as a tracked one when their boxes share at least
+  // this much of the smaller box's volume (boxes fitted to what one view sees of an object: two
+  // views from opposite sides share little of them)...
+  double min_overlap = 0.2;
+  // ... and the larger box's volume is at most this many times the smaller's: a fragment of an
+  // object and the whole object are not the same candidate.
+  double max_volume_ratio = 2.5;
+  // A candidate that holds at least this share of the volume of each of two or more tracks' boxes
+  // merges them (the target glued into a neighbour's segment, say).
+  double merge_min_overlap = 0.5;
   // Carried priors are clamped to [min_prior, 1 - min_prior] so that no look can lock a
   // candidate's belief at 0 or 1.
   double min_prior = 1e-4;
@@ -55,28 +64,37 @@ struct CandidateTrackerParams {
 
 // One physical candidate followed across looks.
 struct TrackedCandidate {
-  int id = 0;                                     // 1, 2, ... in order of first sighting
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // mean of its observed positions [m]
-  std::vector<double> posteriors;                 // P(c = o_i | M^c) after the latest look
-  int looks = 0;                                  // how many looks saw it
+  int id = 0;             // 1, 2, ... in order of first sighting
+  ObservedObject object;  // as its latest look saw it: the box the next look is matched against
+  std::vector<double> posteriors;  // P(c = o_i | M^c) after the latest look
+  int looks = 0;                   // how many looks saw it
 };
+
+// The volume two objects' boxes share [m^3] (upright boxes: footprints turned by yaw_rad, from
+// center_W.z() - height_m / 2 to center_W.z() + height_m / 2).
+double BoxOverlapM3(const ObservedObject& a, const ObservedObject& b);
 
 // Carries each physical candidate's posterior over to the next look as its prior (paper section
 // 2.3: "for following iterations, we carry out priori information from each previous
 // iteration"). A new candidate starts from the equiprobable prior P(c = o_i) = 1 / N over the N
-// catalogue objects, so that P(c != o_i) = (N - 1) / N.
+// catalogue objects, so that P(c != o_i) = (N - 1) / N. So does a candidate whose box does not
+// match a track's (a fragment's posterior is not the whole object's prior, nor the reverse), and
+// one that merges several tracks, whose evidence was about other segments than this one.
 class CandidateTracker {
  public:
   // Throws InputError when fewer than two objects are given or params are invalid.
   explicit CandidateTracker(std::vector<std::string> objects,
                             const CandidateTrackerParams& params = {});
 
-  // One look: candidate positions p_W [m] and their likelihoods (objects in the tracker's order).
-  // Each candidate is matched to the nearest unmatched track within match_radius_m (closest
-  // pairs first), or starts a new track. Returns the track id of each candidate; the tracks'
-  // posteriors are updated. Throws InputError when the sizes disagree or a likelihood set names
-  // other objects.
-  std::vector<int> Update(const std::vector<Eigen::Vector3d>& p_W,
+  // One look: the candidates' boxes (W, metres) and their likelihoods (objects in the tracker's
+  // order). A candidate that merges tracks (merge_min_overlap) starts a new track; the others are
+  // matched one to one to tracks whose boxes overlap theirs by min_overlap and are of a
+  // comparable volume (max_volume_ratio), the pairs with the highest intersection over union
+  // first (of a track split into several candidates, the piece most like it keeps it); the rest
+  // start new tracks. Returns the track id of each candidate; the tracks' posteriors are updated. Throws
+  // InputError when the sizes disagree, a box is not positive in every dimension or a likelihood
+  // set names other objects.
+  std::vector<int> Update(const std::vector<ObservedObject>& candidates,
                           const std::vector<FeatureLikelihoods>& likelihoods);
 
   const std::vector<std::string>& objects() const { return objects_; }
@@ -86,6 +104,11 @@ class CandidateTracker {
   double initial_prior() const { return 1.0 / static_cast<double>(objects_.size()); }
 
  private:
+  void CheckInput(const std::vector<ObservedObject>& candidates,
+                  const std::vector<FeatureLikelihoods>& likelihoods) const;
+  // The index into tracks_ of each candidate's match, -1 for none.
+  std::vector<int> MatchTracks(const std::vector<ObservedObject>& candidates) const;
+
   std::vector<std::string> objects_;
   CandidateTrackerParams params_;
   std::vector<TrackedCandidate> tracks_;

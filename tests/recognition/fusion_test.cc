@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -84,54 +85,150 @@ TEST(FusionTest, ScaleTowardHalfEndpoints) {
   EXPECT_THROW(ScaleTowardHalf(0.5, -0.1), InputError);
 }
 
+// An upright box on the 0.73 m table: centre (x, y), size w x d x h [m], turned by yaw [rad].
+ObservedObject BoxAt(double x, double y, double w, double d, double h = 0.1, double yaw = 0.0) {
+  ObservedObject o;
+  o.center_W = {x, y, 0.73 + 0.5 * h};
+  o.width_m = w;
+  o.depth_m = d;
+  o.height_m = h;
+  o.yaw_rad = yaw;
+  return o;
+}
+
+TEST(FusionTest, BoxOverlapOfTurnedAndStackedBoxes) {
+  const ObservedObject a = BoxAt(1.0, 2.0, 0.1, 0.1);
+  EXPECT_NEAR(BoxOverlapM3(a, a), 1e-3, 1e-15);
+  // A square and the same square turned 45 deg share a regular octagon, 2 (sqrt 2 - 1) of it.
+  EXPECT_NEAR(BoxOverlapM3(a, BoxAt(1.0, 2.0, 0.1, 0.1, 0.1, M_PI / 4)),
+              2.0 * (std::sqrt(2.0) - 1.0) * 1e-3, 1e-12);
+  EXPECT_NEAR(BoxOverlapM3(a, BoxAt(1.05, 2.0, 0.1, 0.1)), 0.5e-3, 1e-15);
+  EXPECT_EQ(BoxOverlapM3(a, BoxAt(1.2, 2.0, 0.1, 0.1)), 0.0);
+  // Stacked 1 mm above it: the footprints coincide, the heights do not meet.
+  ObservedObject above = a;
+  above.center_W.z() += 0.101;
+  EXPECT_EQ(BoxOverlapM3(a, above), 0.0);
+}
+
 TEST(FusionTest, TrackerStartsEquiprobableAndCarriesPriors) {
   CandidateTracker tracker({"A", "B", "C"});
   EXPECT_DOUBLE_EQ(tracker.initial_prior(), 1.0 / 3.0);
   const FeatureLikelihoods l = ThreeObjectsTwoFeatures();
 
-  const std::vector<int> first = tracker.Update({{1.0, 2.0, 0.7}}, {l});
+  const std::vector<int> first = tracker.Update({BoxAt(1.0, 2.0, 0.08, 0.08)}, {l});
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0], 1);
   EXPECT_NEAR(tracker.track(1).posteriors[0], 0.4, 1e-12);
   EXPECT_NEAR(tracker.track(1).posteriors[2], 0.04, 1e-12);
 
-  // 3 cm away: the same physical candidate, so last look's posterior is this look's prior.
-  const std::vector<int> second = tracker.Update({{1.03, 2.0, 0.7}}, {l});
+  // 1 cm away and a little shallower (another view): the same physical candidate, so last
+  // look's posterior is this look's prior.
+  const std::vector<int> second = tracker.Update({BoxAt(1.01, 2.0, 0.08, 0.06)}, {l});
   EXPECT_EQ(second[0], 1);
   EXPECT_NEAR(tracker.track(1).posteriors[0], 1.0 / 2.125, 1e-12);
   EXPECT_EQ(tracker.track(1).looks, 2);
-  EXPECT_NEAR(tracker.track(1).p_W.x(), 1.015, 1e-12);
+  EXPECT_NEAR(tracker.track(1).object.center_W.x(), 1.01, 1e-12);
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
-TEST(FusionTest, TrackerMatchesByPosition) {
-  CandidateTracker tracker({"A", "B", "C"}, {.match_radius_m = 0.05});
+TEST(FusionTest, TrackerMatchesByOverlap) {
+  CandidateTracker tracker({"A", "B", "C"});
   const FeatureLikelihoods l = ThreeObjectsTwoFeatures();
-  tracker.Update({{0.0, 0.0, 0.7}, {0.5, 0.0, 0.7}}, {l, l});
+  tracker.Update({BoxAt(0.0, 0.0, 0.08, 0.08), BoxAt(0.5, 0.0, 0.08, 0.08)}, {l, l});
   ASSERT_EQ(tracker.tracks().size(), 2u);
 
-  // Listed in the other order, one of them 8 cm from any track: a new candidate.
-  const std::vector<int> ids = tracker.Update({{0.52, 0.01, 0.7}, {0.0, 0.08, 0.7}}, {l, l});
+  // Listed in the other order, one of them moved by its own width: a new candidate.
+  const std::vector<int> ids =
+      tracker.Update({BoxAt(0.51, 0.01, 0.08, 0.08), BoxAt(0.0, 0.08, 0.08, 0.08)}, {l, l});
   EXPECT_EQ(ids[0], 2);
   EXPECT_EQ(ids[1], 3);
   EXPECT_EQ(tracker.track(1).looks, 1);
   EXPECT_EQ(tracker.track(2).looks, 2);
   EXPECT_NEAR(tracker.track(2).posteriors[0], 1.0 / 2.125, 1e-12);
   EXPECT_NEAR(tracker.track(3).posteriors[0], 0.4, 1e-12);
+}
 
-  // Two candidates near one track: the closer one takes it, the other starts its own.
-  const std::vector<int> close = tracker.Update({{0.03, 0.0, 0.7}, {0.01, 0.0, 0.7}}, {l, l});
-  EXPECT_EQ(close[1], 1);
-  EXPECT_EQ(close[0], 4);
+TEST(FusionTest, TrackerMatchesAnObjectSeenFromTheOtherSide) {
+  // Each view fits its box to the half of a cup it sees: 4 cm deep, 3 cm apart, turned.
+  CandidateTracker tracker({"A", "B", "C"});
+  const FeatureLikelihoods l = ThreeObjectsTwoFeatures();
+  tracker.Update({BoxAt(0.0, -0.015, 0.08, 0.04)}, {l});
+  const std::vector<int> ids = tracker.Update({BoxAt(0.0, 0.015, 0.08, 0.04, 0.1, 0.2)}, {l});
+  EXPECT_EQ(ids[0], 1);
+  EXPECT_NEAR(tracker.track(1).posteriors[0], 1.0 / 2.125, 1e-12);
+}
+
+TEST(FusionTest, TrackerSplitKeepsTheTrackForThePieceMostLikeIt) {
+  CandidateTracker tracker({"A", "B", "C"});
+  const FeatureLikelihoods l = ThreeObjectsTwoFeatures();
+  tracker.Update({BoxAt(0.0, 0.0, 0.08, 0.08)}, {l});
+  // The object split in two: 5 cm of its depth and the other 3 cm (under 1 / max_volume_ratio
+  // of it: a fragment).
+  const std::vector<int> ids =
+      tracker.Update({BoxAt(0.0, -0.025, 0.08, 0.03), BoxAt(0.0, 0.015, 0.08, 0.05)}, {l, l});
+  EXPECT_EQ(ids[1], 1);
+  EXPECT_EQ(ids[0], 2);
+  EXPECT_NEAR(tracker.track(1).posteriors[0], 1.0 / 2.125, 1e-12);
+  EXPECT_NEAR(tracker.track(2).posteriors[0], 0.4, 1e-12);
+}
+
+// Eleven catalogue objects, as the bench has; the target is the first.
+std::vector<std::string> ElevenObjects() {
+  std::vector<std::string> names = {"yellow_cup"};
+  for (int i = 1; i < 11; ++i) names.push_back("object_" + std::to_string(i));
+  return names;
+}
+
+// One feature row: the target's likelihood `target`, every other object's `rival`.
+FeatureLikelihoods OneRow(double target, double rival) {
+  std::vector<double> row(11, rival);
+  row[0] = target;
+  return {ElevenObjects(), {row}};
+}
+
+TEST(FusionTest, AFragmentsPosteriorIsNotTheWholeCupsPrior) {
+  // Issue 12: a fragment of the cup (a 2 cm strip of its near side, its centre 3 cm from the
+  // cup's) driven to the clamped prior, then the whole cup with likelihoods that alone give 0.94.
+  CandidateTracker tracker(ElevenObjects());
+  const ObservedObject fragment = BoxAt(1.1, 1.77, 0.08, 0.02);
+  const ObservedObject cup = BoxAt(1.1, 1.8, 0.08, 0.08);
+  for (int look = 0; look < 2; ++look) tracker.Update({fragment}, {OneRow(0.001, 0.5)});
+  ASSERT_LT(tracker.track(1).posteriors[0], 2e-4);
+  // 1 / (1 + 10 * rival / target) = 0.94 with the equiprobable prior 1/11.
+  const FeatureLikelihoods whole = OneRow(1.0, (1.0 / 0.94 - 1.0) / 10.0);
+  ASSERT_NEAR(Posterior(0, whole, 1.0 / 11.0), 0.94, 1e-9);
+  const std::vector<int> ids = tracker.Update({cup}, {whole});
+  EXPECT_EQ(ids[0], 2);
+  EXPECT_GE(tracker.track(2).posteriors[0], 0.9);
+  EXPECT_NEAR(tracker.track(2).posteriors[0], 0.94, 1e-9);
+  EXPECT_EQ(tracker.track(1).looks, 2);
+}
+
+TEST(FusionTest, AMergeOfTwoTracksStartsFromTheEquiprobablePrior) {
+  // The cup (driven low by bad looks) and a box beside it, then one segment holding both.
+  CandidateTracker tracker(ElevenObjects());
+  const FeatureLikelihoods low = OneRow(0.001, 0.5);
+  for (int look = 0; look < 2; ++look) {
+    tracker.Update({BoxAt(1.1, 1.8, 0.08, 0.08), BoxAt(1.1, 1.9, 0.08, 0.1)}, {low, low});
+  }
+  const FeatureLikelihoods merged = OneRow(0.6, 0.5);
+  const std::vector<int> ids = tracker.Update({BoxAt(1.1, 1.85, 0.08, 0.18)}, {merged});
+  EXPECT_EQ(ids[0], 3);
+  EXPECT_NEAR(tracker.track(3).posteriors[0], Posterior(0, merged, 1.0 / 11.0), 1e-12);
 }
 
 TEST(FusionTest, TrackerRejectsBadInput) {
   EXPECT_THROW(CandidateTracker({"A"}), InputError);
-  EXPECT_THROW(CandidateTracker({"A", "B"}, {.match_radius_m = 0.0}), InputError);
+  EXPECT_THROW(CandidateTracker({"A", "B"}, {.min_overlap = 0.0}), InputError);
+  EXPECT_THROW(CandidateTracker({"A", "B"}, {.max_volume_ratio = 0.5}), InputError);
+  EXPECT_THROW(CandidateTracker({"A", "B"}, {.merge_min_overlap = 1.5}), InputError);
   CandidateTracker tracker({"A", "B", "C"});
-  EXPECT_THROW(tracker.Update({{0.0, 0.0, 0.0}}, {}), InputError);
+  const ObservedObject box = BoxAt(0.0, 0.0, 0.1, 0.1);
+  EXPECT_THROW(tracker.Update({box}, {}), InputError);
   const FeatureLikelihoods other{{"A", "B", "D"}, {{0.5, 0.5, 0.5}}};
-  EXPECT_THROW(tracker.Update({{0.0, 0.0, 0.0}}, {other}), InputError);
+  EXPECT_THROW(tracker.Update({box}, {other}), InputError);
+  EXPECT_THROW(tracker.Update({BoxAt(0.0, 0.0, 0.1, 0.0)}, {ThreeObjectsTwoFeatures()}),
+               InputError);
 }
 
 }  // namespace
