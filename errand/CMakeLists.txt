@@ -9,6 +9,7 @@ add_library(cogrec_errand
   pictures.cc
   scenario.cc
   scenario_run.cc
+  target_in_view.cc
 )
 target_include_directories(cogrec_errand PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec_errand

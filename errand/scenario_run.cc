@@ -14,6 +14,7 @@
 #include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "errand/pictures.h"
+#include "errand/target_in_view.h"
 #include "frame_io/preview.h"
 #include "search/detection_model.h"
 #include "sim/sim_backend.h"
@@ -48,7 +49,7 @@ std::string PoseName(int pose) {
   return name;
 }
 
-nlohmann::json StepJson(const ErrandStep& step) {
+nlohmann::json StepJson(const ErrandStep& step, const std::optional<TargetInView>& truth) {
   nlohmann::json path = nlohmann::json::array();
   for (const Eigen::Vector2d& p : step.path_xy_W) path.push_back({p.x(), p.y()});
   return {{"pose", step.pose},
@@ -69,7 +70,8 @@ nlohmann::json StepJson(const ErrandStep& step) {
           {"remaining_mass", step.remaining_mass},
           {"capture_ms", step.capture_ms},
           {"recognition_ms", step.recognition_ms},
-          {"planning_ms", step.planning_ms}};
+          {"planning_ms", step.planning_ms},
+          {"ground_truth", truth ? ToJson(*truth) : nlohmann::json(nullptr)}};
 }
 
 std::string ProgressLine(const ErrandStep& step) {
@@ -85,8 +87,25 @@ std::string ProgressLine(const ErrandStep& step) {
   return line;
 }
 
+// The poses table's ground-truth cell: how much of the target is in view, and in which segment.
+std::string InViewCell(const std::optional<TargetInView>& truth) {
+  if (!truth) return "-";
+  if (truth->visible_px == 0) return "no";
+  char cell[96];
+  std::snprintf(cell, sizeof(cell), "%.0f %% (%d px)", 100.0 * truth->fraction_in_view(),
+                truth->visible_px);
+  std::string text = cell;
+  if (truth->holding) {
+    std::snprintf(cell, sizeof(cell), ", segment %d (%s)", truth->holding->id,
+                  truth->holding->best_match.c_str());
+    text += cell;
+  }
+  return text;
+}
+
 // report.md: every picture in order with one line each.
-std::string ReportMarkdown(const Scenario& scenario, const RunOutcome& outcome) {
+std::string ReportMarkdown(const Scenario& scenario, const RunOutcome& outcome,
+                           const std::vector<std::optional<TargetInView>>& truths) {
   const ErrandResult& r = outcome.result;
   std::string md = "# cogrec run: " + scenario.name + "\n\n";
   char line[512];
@@ -113,12 +132,13 @@ std::string ReportMarkdown(const Scenario& scenario, const RunOutcome& outcome) 
         "field of view; the green one confirmed the target; the red cross is the estimate, the "
         "black one the truth.\n\n";
   md += "| pose | robot (x, y, yaw) | pan, tilt | utility | target posterior | objects | "
-        "occluded cells |\n|---|---|---|---|---|---|---|\n";
+        "occluded cells | target in view (truth) |\n|---|---|---|---|---|---|---|---|\n";
   for (const ErrandStep& s : r.steps) {
     std::snprintf(line, sizeof(line),
-                  "| %d | (%.2f, %.2f, %.0f°) | %.0f°, %.0f° | %.3f | %.3f | %d | %d |\n", s.pose,
-                  s.base.x_m, s.base.y_m, s.base.yaw_rad * kDeg, s.pan_rad * kDeg,
-                  s.tilt_rad * kDeg, s.utility, s.target_posterior, s.objects, s.occluded_cells);
+                  "| %d | (%.2f, %.2f, %.0f°) | %.0f°, %.0f° | %.3f | %.3f | %d | %d | %s |\n",
+                  s.pose, s.base.x_m, s.base.y_m, s.base.yaw_rad * kDeg, s.pan_rad * kDeg,
+                  s.tilt_rad * kDeg, s.utility, s.target_posterior, s.objects, s.occluded_cells,
+                  InViewCell(truths[s.pose - 1]).c_str());
     md += line;
   }
   for (const ErrandStep& s : r.steps) {
@@ -126,6 +146,8 @@ std::string ReportMarkdown(const Scenario& scenario, const RunOutcome& outcome) 
     std::snprintf(line, sizeof(line), "\n## Pose %d\n\n", s.pose);
     md += line;
     md += "![rgb](" + name + "_rgb.png)\n\n";
+    const std::optional<TargetInView>& truth = truths[s.pose - 1];
+    if (truth) md += "Ground truth: " + Describe(*truth, scenario.target) + ".\n\n";
     std::snprintf(line, sizeof(line),
                   "What recognition segmented (ids, red rings: occlusion boundary cells); the "
                   "most likely target boxed, posterior %.3f.\n\n",
@@ -141,6 +163,30 @@ std::string ReportMarkdown(const Scenario& scenario, const RunOutcome& outcome) 
     md += line;
   }
   return md;
+}
+
+// Instance label k's name, and the target's label (the first object of its model).
+LabelNames LabelNamesOf(const sim::TestBench& bench, const std::string& target) {
+  LabelNames names;
+  names.names.assign(1, "");
+  for (const sim::SettledObject& object : bench.physics().objects()) {
+    if (static_cast<int>(names.names.size()) <= object.label_id) {
+      names.names.resize(object.label_id + 1);
+    }
+    names.names[object.label_id] = object.name;
+    if (names.target_label == 0 && object.model == target) names.target_label = object.label_id;
+  }
+  return names;
+}
+
+// The ground truth of one look: the capture's labels from the sim backend, the target drawn
+// alone from the same camera; none when the world has no target.
+std::optional<TargetInView> EvaluateLook(const LookRecord& look, const LabelNames& names,
+                                         sim::TestBench* bench, const sim::SimBackend& robot) {
+  if (names.target_label == 0) return std::nullopt;
+  const int unoccluded = bench->UnoccludedPixelCount(names.target_label, look.frame.X_WC);
+  return EvaluateTargetInView(robot.last_labels(), unoccluded, names, look.recognition,
+                              look.step.target_object);
 }
 
 }  // namespace
@@ -239,9 +285,13 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   // Half-size copies of each pose's pictures for summary.png.
   std::vector<cv::Mat> summary_columns;
+  // The evaluator's view of each look, from the bench's labels of that capture.
+  std::vector<std::optional<TargetInView>> truths;
+  const LabelNames names = LabelNamesOf(bench, scenario.target);
   auto run = [&](const fs::path* staging) {
     const LookObserver observer = [&](const LookRecord& look) {
       if (options.progress) std::fprintf(stderr, "%s\n", ProgressLine(look.step).c_str());
+      truths.push_back(EvaluateLook(look, names, &bench, robot));
       if (staging == nullptr) return;
       const std::string name = PoseName(look.step.pose);
       char label[64];
@@ -281,7 +331,9 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     j["error_m"] = outcome.error_m ? nlohmann::json(*outcome.error_m) : nullptr;
     j["path_length_m"] = outcome.result.path_length_m;
     j["steps"] = nlohmann::json::array();
-    for (const ErrandStep& step : outcome.result.steps) j["steps"].push_back(StepJson(step));
+    for (const ErrandStep& step : outcome.result.steps) {
+      j["steps"].push_back(StepJson(step, truths[step.pose - 1]));
+    }
     if (staging == nullptr) {
       outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
       j["wall_time_s"] = outcome.wall_time_s;
@@ -299,7 +351,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     std::ofstream json_file(*staging / "result.json");
     json_file << j.dump(2) << "\n";
     std::ofstream md_file(*staging / "report.md");
-    md_file << ReportMarkdown(scenario, outcome);
+    md_file << ReportMarkdown(scenario, outcome, truths);
     json_file.close();
     md_file.close();
     if (!json_file || !md_file) throw InputError(options.out_dir + ": cannot write the report");

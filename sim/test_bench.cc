@@ -1,5 +1,6 @@
 #include "sim/test_bench.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <future>
@@ -56,8 +57,27 @@ TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
     instances.push_back(
         {mesh_ids.at(object.model), object.X_WO, static_cast<std::uint16_t>(object.label_id)});
   }
+  instances_ = instances;
   renderer_->SetInstances(std::move(instances));
   renderer_->SetLights(world_.lights, world_.ambient);
+}
+
+int TestBench::UnoccludedPixelCount(int label, const RigidTransform& X_WC) {
+  std::vector<RenderInstance> alone;
+  for (const RenderInstance& instance : instances_) {
+    if (instance.label != 0 && instance.label == label) alone.push_back(instance);
+  }
+  if (alone.empty()) return 0;
+  renderer_->SetInstances(std::move(alone));
+  RenderRequest request;
+  request.intrinsics = kinect_.rgb_intrinsics();
+  request.X_WC = X_WC;
+  request.color = false;
+  request.depth = false;
+  RenderImages images;
+  renderer_->Render(request, &images);
+  renderer_->SetInstances(instances_);
+  return static_cast<int>(std::count(images.labels.begin(), images.labels.end(), label));
 }
 
 TestBench::~TestBench() = default;

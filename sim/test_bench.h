@@ -52,6 +52,11 @@ class TestBench {
   // Ground truth for evaluators: the centre of an object's mesh bounding box in the world [m].
   Eigen::Vector3d ObjectCentreW(const SettledObject& object) const;
 
+  // Ground truth for evaluators: how many pixels of the RGB camera at X_WC (the optical frame a
+  // capture reports) show the object labelled `label` when it is drawn alone, with nothing in
+  // front of it: its unoccluded size in that view. The bench's frames are not affected.
+  int UnoccludedPixelCount(int label, const RigidTransform& X_WC);
+
   // Renders the Kinect for a base pose and pan/tilt [rad]. Frame k of the bench draws its noise
   // from (seed, k): the same sequence of captures gives the same frames.
   SimFrame Capture(const BasePose2d& base, double pan_rad, double tilt_rad);
@@ -98,6 +103,7 @@ class TestBench {
   KinectModel kinect_;
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<Renderer> renderer_;
+  std::vector<RenderInstance> instances_;  // everything the renderer draws
   std::uint64_t frame_count_ = 0;
   std::map<std::string, Eigen::Vector3d> mesh_centre_O_;  // bounding-box centre per model
 };

@@ -40,6 +40,42 @@ TEST(CaseStudyTest, ProposedFindsTheCupBehindTheBoxesWithinThreePoses) {
   RecordProperty("error_mm", static_cast<int>(*run.error_m * 1000));
 }
 
+TEST(CaseStudyTest, ReportGivesTheTargetInViewAndTheSegmentHoldingIt) {
+  const RunOutcome run = RunNamed("paper_case_study.yaml");
+  ASSERT_TRUE(run.result.found) << run.result.message;
+  const nlohmann::json& steps = run.json["steps"];
+  ASSERT_EQ(steps.size(), run.result.steps.size());
+  for (const nlohmann::json& step : steps) {
+    const nlohmann::json& truth = step["ground_truth"];
+    ASSERT_TRUE(truth.is_object()) << step.dump();
+    // Drawn alone the cup is in the frame of every look aimed at the table.
+    EXPECT_GT(truth["target_unoccluded_pixels"].get<int>(), 100);
+    EXPECT_LE(truth["target_pixels"].get<int>(), truth["target_unoccluded_pixels"].get<int>());
+    EXPECT_GE(truth["target_in_view"].get<double>(), 0.0);
+    EXPECT_LE(truth["target_in_view"].get<double>(), 1.0);
+  }
+  // The start corner does not see the cup behind the boxes.
+  EXPECT_LT(steps.front()["ground_truth"]["target_in_view"].get<double>(), 0.25);
+  // The confirming look sees most of it, and the confirmed segment is the one holding most of
+  // its pixels, mostly the cup itself.
+  const nlohmann::json& last = steps.back()["ground_truth"];
+  EXPECT_GT(last["target_in_view"].get<double>(), 0.5);
+  ASSERT_TRUE(last["holding_segment"].is_object()) << last.dump();
+  ASSERT_TRUE(last["candidate_segment"].is_object()) << last.dump();
+  EXPECT_EQ(last["holding_segment"]["id"], run.result.steps.back().target_object);
+  EXPECT_EQ(last["candidate_segment"]["id"], last["holding_segment"]["id"]);
+  EXPECT_GT(last["holding_segment"]["share_of_target"].get<double>(), 0.5);
+  EXPECT_GT(last["holding_segment"]["target_fraction"].get<double>(), 0.5);
+  EXPECT_EQ(last["holding_segment"]["best_match"], "yellow_cup");
+}
+
+TEST(ErrandScenarioTest, CupAbsentReportsNoGroundTruthTarget) {
+  const RunOutcome run = RunNamed("cup_absent.yaml");
+  for (const nlohmann::json& step : run.json["steps"]) {
+    EXPECT_TRUE(step["ground_truth"].is_null()) << step.dump();
+  }
+}
+
 TEST(CaseStudyTest, OcclusionBlindPlannerNeedsNoFewerPoses) {
   const RunOutcome proposed = RunNamed("paper_case_study.yaml");
   const RunOutcome blind = RunNamed("paper_case_study.yaml", "occlusion_blind");
