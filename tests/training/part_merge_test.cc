@@ -96,8 +96,8 @@ TEST(PartMergeTest, BowlSplitByItsRimIsOneObject) {
 
 // The yellow cup seen into from the cup_in_plain_view start (the errand's first look) splits
 // into its body and its inside. Both parts and the whole cup are sure of the cup: the merge takes
-// the union, so that the cup is one segment centred on the cup. (Until the occluded-gap join and
-// the contexts changed, the body alone had more evidence than the whole and only the merge's
+// the union, so that the cup is one segment centred on the cup. (Until the contexts and the
+// occluded-gap join changed, the body alone had more evidence than the whole and only the merge's
 // tolerance joined them; the whole now has at least the body's, docs/recognition.md.)
 TEST(PartMergeTest, CupSplitByItsRimIsOneObject) {
   sim::TestBench bench(
@@ -116,15 +116,6 @@ TEST(PartMergeTest, CupSplitByItsRimIsOneObject) {
   const std::vector<int> parts = SegmentsOn(split, look.frame.labels, label, 50);
   ASSERT_EQ(parts.size(), 2u) << "the view no longer splits the cup: choose another";
   for (int id : parts) EXPECT_EQ(split.observation.objects[id - 1].best_match, "yellow_cup");
-
-  RecognizerParams strict;
-  strict.merge_evidence_tolerance = 0.0;
-  const Recognizer strict_recognizer(
-      strict, recognition::ReadObjectModels(errand::DefaultObjectModelsPath()));
-  const RecognitionResult kept = strict_recognizer.Recognize(
-      look.cloud, look.frame.frame.X_WC, look.frame.frame.rgb_intrinsics);
-  EXPECT_EQ(SegmentsOn(kept, look.frame.labels, label, 50).size(), 2u)
-      << "the whole cup now beats its body: the tolerance is no longer what joins them";
 
   const RecognitionResult merged = Recognise(look, /*merge=*/true);
   const std::vector<int> whole = SegmentsOn(merged, look.frame.labels, label, 50);

@@ -1,0 +1,88 @@
+// Randomized cluttered tables: drawn from the seed alone, objects on the table and apart as the
+// arrangement says, and scored against the rendered labels.
+#include "training/clutter_views.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sim/world_config.h"
+
+namespace cogrec::training {
+namespace {
+
+const std::string kRoom = std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml";
+
+TEST(ClutterGenerator, TheSameSeedAndIndexGiveTheSameWorld) {
+  const ClutterGenerator generator(sim::LoadWorldConfig(kRoom), {});
+  for (int k = 0; k < 8; ++k) {
+    const ClutterScene a = generator.Make(k), b = generator.Make(k);
+    ASSERT_EQ(a.world.objects.size(), b.world.objects.size());
+    for (std::size_t i = 0; i < a.world.objects.size(); ++i) {
+      EXPECT_EQ(a.world.objects[i].model, b.world.objects[i].model);
+      EXPECT_EQ(*a.world.objects[i].placement.fixed_xy_m, *b.world.objects[i].placement.fixed_xy_m);
+    }
+    EXPECT_EQ(a.base.x_m, b.base.x_m);
+    EXPECT_EQ(a.pan_rad, b.pan_rad);
+    // Another attempt draws another world.
+    const ClutterScene c = generator.Make(k, 1);
+    EXPECT_NE(*a.world.objects.front().placement.fixed_xy_m,
+              *c.world.objects.front().placement.fixed_xy_m);
+  }
+}
+
+TEST(ClutterGenerator, ObjectsStandOnTheTableAndTheRobotInTheRoom) {
+  const ClutterGenerator generator(sim::LoadWorldConfig(kRoom), {});
+  for (int k = 0; k < 40; ++k) {
+    const ClutterScene scene = generator.Make(k);
+    ASSERT_EQ(scene.world.tables.size(), 1u);
+    const sim::TableConfig& table = scene.world.tables.front();
+    EXPECT_GE(scene.world.objects.size(), 2u) << "view " << k;
+    for (const sim::ObjectConfig& object : scene.world.objects) {
+      const auto& xy = *object.placement.fixed_xy_m;
+      EXPECT_LT(std::abs(xy[0] - table.center_m[0]), table.size_m[0] / 2) << object.name;
+      EXPECT_LT(std::abs(xy[1] - table.center_m[1]), table.size_m[1] / 2) << object.name;
+    }
+    EXPECT_GT(scene.base.x_m, 0.25);
+    EXPECT_LT(scene.base.x_m, scene.world.room.width_m - 0.25);
+    EXPECT_GT(scene.base.y_m, 0.25);
+    EXPECT_LT(scene.base.y_m, scene.world.room.length_m - 0.25);
+    if (scene.arrangement == ClutterArrangement::kImageEdge) {
+      EXPECT_GT(std::abs(scene.pan_rad), 0.3);
+    } else {
+      EXPECT_EQ(scene.pan_rad, 0.0);
+    }
+  }
+}
+
+// Four views, one of each arrangement, rendered and scored: each shows objects, and the scores
+// add up.
+TEST(EvaluateClutterSegmentation, ScoresEveryArrangement) {
+  ClutterViewParams params;
+  params.views = 4;
+  const std::vector<ClutterView> views =
+      EvaluateClutterSegmentation(sim::LoadWorldConfig(kRoom), params);
+  ASSERT_EQ(views.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const ClutterView& view = views[k];
+    EXPECT_EQ(view.arrangement, params.arrangements[k]);
+    EXPECT_GE(view.score.objects, 1) << ToString(view.arrangement);
+    EXPECT_LE(view.score.found, view.score.objects);
+    EXPECT_LE(view.score.matched_segments + view.score.extra, view.score.segments);
+  }
+  // Apart, nothing is glued and every object is found.
+  EXPECT_EQ(views[0].score.glued, 0);
+  EXPECT_EQ(views[0].score.found, views[0].score.objects);
+}
+
+TEST(ClutterViewParams, NamesTheFieldItRejects) {
+  ClutterViewParams params;
+  params.max_objects = 2;
+  std::string error;
+  EXPECT_FALSE(params.IsValid(&error));
+  EXPECT_EQ(error, "max_objects: must be at least min_objects");
+}
+
+}  // namespace
+}  // namespace cogrec::training
