@@ -22,6 +22,7 @@ struct CalibrateFlags {
   std::string target = "yellow_cup";
   std::string models;
   int azimuths = training::CalibrationParams{}.azimuths;
+  int neighbours = training::CalibrationParams{}.neighbours;
   unsigned seed = training::CalibrationParams{}.seed;
   double min_posterior = training::CalibrationParams{}.min_posterior;
   std::vector<double> distances_m = training::CalibrationParams{}.distance_bins_m;
@@ -46,6 +47,7 @@ std::string Join(const std::vector<double>& values) {
 int RunCalibrate(const CalibrateFlags& flags) {
   training::CalibrationParams params;
   params.azimuths = flags.azimuths;
+  params.neighbours = flags.neighbours;
   params.seed = flags.seed;
   params.min_posterior = flags.min_posterior;
   params.distance_bins_m = flags.distances_m;
@@ -53,7 +55,14 @@ int RunCalibrate(const CalibrateFlags& flags) {
   params.light_bins = flags.lights;
   params.context = sim::ParseGlContextKind(flags.context, "--context");
   std::string error;
-  if (!params.IsValid(&error)) throw InputError(error);
+  if (!params.IsValid(&error)) {
+    throw InputError(InFlagTerms(error, {{"CalibrationParams.distance_bins_m", "--distances"},
+                                         {"CalibrationParams.angle_bins_deg", "--angles"},
+                                         {"CalibrationParams.light_bins", "--lights"},
+                                         {"CalibrationParams.azimuths", "--azimuths"},
+                                         {"CalibrationParams.neighbours", "--neighbours"},
+                                         {"CalibrationParams.min_posterior", "--min-posterior"}}));
+  }
   if (!fs::exists(flags.models)) {
     throw InputError(flags.models + ": --models: no such file (write one with `cogrec train`)");
   }
@@ -69,6 +78,7 @@ int RunCalibrate(const CalibrateFlags& flags) {
       "--world " + flags.world + " --target " + flags.target + " --models " + flags.models +
       " --distances " + Join(flags.distances_m) + " --angles " + Join(flags.angles_deg) +
       " --lights " + Join(flags.lights) + " --azimuths " + std::to_string(flags.azimuths) +
+      " --neighbours " + std::to_string(flags.neighbours) +
       " --seed " + std::to_string(flags.seed) + " --min-posterior " + posterior + " --context " +
       flags.context;
   const std::string text = training::DetectionTableYaml(
@@ -115,6 +125,10 @@ Action AddCalibrateCommand(CLI::App* calibrate) {
       ->required();
   calibrate->add_option("--azimuths", flags->azimuths,
                         "Base positions evenly spaced around the table per bin")
+      ->capture_default_str();
+  calibrate->add_option("--neighbours", flags->neighbours,
+                        "Also take every look among this many other catalogue objects around the "
+                        "target, each partly hiding it from one azimuth (0: the target alone)")
       ->capture_default_str();
   calibrate->add_option("--min-posterior", flags->min_posterior,
                         "A look detects the target when the target's segment has at least this "

@@ -103,11 +103,17 @@ ClutterGenerator::ClutterGenerator(sim::WorldConfig base, ClutterViewParams para
   std::string error;
   if (!params_.IsValid(&error)) throw InputError("ClutterViewParams." + error);
   if (base_.tables.empty()) throw InputError(base_.file + ": tables: the clutter views need one");
-  for (const auto& [name, entry] : sim::LoadCatalogue(base_.catalogue_path).entries) {
+  footprints_ = CatalogueFootprints(base_.catalogue_path);
+}
+
+std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& catalogue_path) {
+  std::vector<ClutterGenerator::Footprint> footprints;
+  for (const auto& [name, entry] : sim::LoadCatalogue(catalogue_path).entries) {
     const sim::Mesh mesh = sim::LoadMesh(entry.mesh_path);
     const Eigen::Vector3f lo = mesh.BoundsMin(), hi = mesh.BoundsMax();
-    footprints_.push_back({name, 0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y())});
+    footprints.push_back({name, 0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y())});
   }
+  return footprints;
 }
 
 ClutterScene ClutterGenerator::Make(int index, int attempt) const {

@@ -82,6 +82,10 @@ class ClutterGenerator {
   std::vector<Footprint> footprints_;
 };
 
+// The xy half extents of every catalogue model's mesh bounds, by model name. Throws InputError
+// when the catalogue or a mesh cannot be read.
+std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& catalogue_path);
+
 // Renders params.views views (each its own world, settled by the physics) and scores the front
 // end's segments against the rendered labels. Throws InputError for invalid params or files.
 std::vector<ClutterView> EvaluateClutterSegmentation(

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 
 #include "core/input_error.h"
+#include "training/clutter_views.h"
 #include "training/solo_views.h"
 #include "recognition/cloud_io.h"
 #include "recognition/recognizer.h"
@@ -19,6 +22,8 @@
 
 namespace cogrec::training {
 namespace {
+
+constexpr int kNeighbourDraws = 10;
 
 constexpr double kDegToRad = M_PI / 180.0;
 
@@ -77,6 +82,42 @@ std::optional<Placement> PlaceForBin(const sim::RobotModel& robot, const Eigen::
   return Placement{base_distance, table_height};
 }
 
+// `solo` (the target alone at its table's centre) with `count` other catalogue objects, object
+// n on the camera side of azimuth n's line of sight (azimuths as the calibration's looks are
+// spread), just clear of the target and shifted sideways by 30 to 90 % of its radius, so that it
+// hides part of the target from there.
+sim::WorldConfig WithNeighbours(sim::WorldConfig solo,
+                                const std::vector<ClutterGenerator::Footprint>& footprints,
+                                double azimuth_0, int azimuths, int count, std::mt19937_64* rng) {
+  const sim::ObjectConfig target = solo.objects.front();
+  const auto own = std::find_if(footprints.begin(), footprints.end(),
+                                [&](const auto& f) { return f.model == target.model; });
+  const double target_radius = own != footprints.end() ? own->Radius() : 0.05;
+  const Eigen::Vector2d centre((*target.placement.fixed_xy_m)[0], (*target.placement.fixed_xy_m)[1]);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int n = 0; n < count; ++n) {
+    const ClutterGenerator::Footprint* other = nullptr;
+    while (other == nullptr || other->model == target.model) {
+      other = &footprints[(*rng)() % footprints.size()];
+    }
+    const double azimuth = azimuth_0 + 2.0 * M_PI * (n % azimuths) / azimuths;
+    const Eigen::Vector2d toward(std::cos(azimuth), std::sin(azimuth));
+    const Eigen::Vector2d across(-toward.y(), toward.x());
+    const double side = unit(*rng) < 0.5 ? -1.0 : 1.0;
+    const Eigen::Vector2d xy = centre +
+                              (target_radius + other->Radius() + 0.01 + 0.03 * unit(*rng)) * toward +
+                              side * (0.3 + 0.6 * unit(*rng)) * target_radius * across;
+    sim::ObjectConfig object;
+    object.model = other->model;
+    object.name = other->model + "_neighbour_" + std::to_string(n + 1);
+    object.placement.table = target.placement.table;
+    object.placement.fixed_xy_m = std::array<double, 2>{xy.x(), xy.y()};
+    object.placement.fixed_yaw_rad = 2.0 * M_PI * unit(*rng);
+    solo.objects.push_back(object);
+  }
+  return solo;
+}
+
 }  // namespace
 
 bool CalibrationParams::IsValid(std::string* error) const {
@@ -104,6 +145,7 @@ bool CalibrationParams::IsValid(std::string* error) const {
     return fail("min_table_height_m, max_table_height_m: must satisfy 0 < min < max, got " +
                 Number(min_table_height_m) + ", " + Number(max_table_height_m));
   }
+  if (neighbours < 0) return fail("neighbours: must be 0 or more, got " + std::to_string(neighbours));
   if (algorithm.empty()) return fail("algorithm: must name the recognition algorithm");
   return true;
 }
@@ -130,6 +172,8 @@ search::DetectionModel CalibrateDetection(const sim::WorldConfig& base_world,
   CalibrationReport& out = report ? *report : local;
   out = {};
   const recognition::Recognizer recognizer({}, models);
+  const std::vector<ClutterGenerator::Footprint> footprints =
+      CatalogueFootprints(base_world.catalogue_path);
   const sim::Mesh mesh = sim::LoadMesh(mesh_path);
   const Eigen::Vector3d mid_O = 0.5 * (mesh.BoundsMin() + mesh.BoundsMax()).cast<double>();
 
@@ -166,32 +210,55 @@ search::DetectionModel CalibrateDetection(const sim::WorldConfig& base_world,
         bin.light = params.light_bins[k];
         if (!place) continue;
         bin.table_height_m = place->table_height_m;
-        sim::TestBench bench(SoloWorld(base_world, target, params.light_bins[k], params.seed,
-                                       place->table_height_m),
-                             options);
-        const Eigen::Vector3d p_WTarget = TargetMid(bench, mid_O);
+        const sim::WorldConfig solo =
+            SoloWorld(base_world, target, params.light_bins[k], params.seed, place->table_height_m);
         // Azimuth 0 points at the robot's start, as in training.
-        const double azimuth_0 = std::atan2(base_world.robot.start_y_m - p_WTarget.y(),
-                                            base_world.robot.start_x_m - p_WTarget.x());
-        for (int a = 0; a < params.azimuths; ++a) {
-          const double azimuth = azimuth_0 + 2.0 * M_PI * a / params.azimuths;
-          const BasePose2d base{p_WTarget.x() + place->base_distance_m * std::cos(azimuth),
-                                p_WTarget.y() + place->base_distance_m * std::sin(azimuth),
-                                azimuth + M_PI};
-          if (bench.physics().BaseCollides(base)) continue;
-          // Aim at the settled target.
-          const sim::SimFrame frame =
-              bench.Capture(base, 0.0, TiltOnto(*robot, base.ToTransform(), p_WTarget, -angle));
-          const Eigen::Vector3d p_WC = frame.frame.X_WC.translation();
-          const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
-          const recognition::RecognitionResult result =
-              recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);
-          const recognition::RecognizedObject* matched = MatchSoloObject(result, frame.labels);
-          ++bin.rendered;
-          bin.mean_distance_m += (p_WTarget - p_WC).norm();
-          bin.mean_angle_deg += search::ViewingAngleRad(p_WC, p_WTarget) / kDegToRad;
-          if (matched == nullptr) continue;
-          if (matched->posteriors[truth - names.begin()] >= params.min_posterior) ++bin.detected;
+        const Eigen::Vector2d centre((*solo.objects.front().placement.fixed_xy_m)[0],
+                                     (*solo.objects.front().placement.fixed_xy_m)[1]);
+        const double azimuth_0 = std::atan2(base_world.robot.start_y_m - centre.y(),
+                                            base_world.robot.start_x_m - centre.x());
+        auto look_from_every_azimuth = [&](sim::TestBench& bench) {
+          const Eigen::Vector3d p_WTarget = TargetMid(bench, mid_O);
+          for (int a = 0; a < params.azimuths; ++a) {
+            const double azimuth = azimuth_0 + 2.0 * M_PI * a / params.azimuths;
+            const BasePose2d base{p_WTarget.x() + place->base_distance_m * std::cos(azimuth),
+                                  p_WTarget.y() + place->base_distance_m * std::sin(azimuth),
+                                  azimuth + M_PI};
+            if (bench.physics().BaseCollides(base)) continue;
+            // Aim at the settled target.
+            const sim::SimFrame frame =
+                bench.Capture(base, 0.0, TiltOnto(*robot, base.ToTransform(), p_WTarget, -angle));
+            const Eigen::Vector3d p_WC = frame.frame.X_WC.translation();
+            const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
+            const recognition::RecognitionResult result =
+                recognizer.Recognize(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);
+            const recognition::RecognizedObject* matched = MatchSoloObject(result, frame.labels);
+            ++bin.rendered;
+            bin.mean_distance_m += (p_WTarget - p_WC).norm();
+            bin.mean_angle_deg += search::ViewingAngleRad(p_WC, p_WTarget) / kDegToRad;
+            if (matched == nullptr) continue;
+            if (matched->posteriors[truth - names.begin()] >= params.min_posterior) ++bin.detected;
+          }
+        };
+        sim::TestBench alone(solo, options);
+        look_from_every_azimuth(alone);
+        if (params.neighbours > 0) {
+          // Neighbours the physics cannot settle (one toppled or pushed into another) are drawn
+          // again, up to kNeighbourDraws times; the bin then has its looks alone only.
+          std::mt19937_64 rng(params.seed * 7919u + static_cast<unsigned>((i * na + j) * nl + k));
+          for (int draw = 0; draw < kNeighbourDraws; ++draw) {
+            std::unique_ptr<sim::TestBench> cluttered;
+            try {
+              cluttered = std::make_unique<sim::TestBench>(
+                  WithNeighbours(solo, footprints, azimuth_0, params.azimuths, params.neighbours,
+                                 &rng),
+                  options);
+            } catch (const InputError&) {
+              continue;
+            }
+            look_from_every_azimuth(*cluttered);
+            break;
+          }
         }
         if (bin.rendered > 0) {
           bin.mean_distance_m /= bin.rendered;

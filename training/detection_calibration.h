@@ -34,6 +34,11 @@ struct CalibrationParams {
   // leave the bin without a renderable view.
   double min_table_height_m = 0.1;
   double max_table_height_m = 1.6;
+  // Each bin's looks are also taken with this many other catalogue objects around the target
+  // (drawn from the seed), each on the camera side of one azimuth's line of sight and shifted
+  // sideways so that it hides part of the target from there; the rate counts both kinds of
+  // look. 0: the target alone only.
+  int neighbours = 0;
   std::string algorithm = "sift";
   unsigned seed = 3;
   sim::GlContextKind context = sim::GlContextKind::kOsmesa;

@@ -109,8 +109,28 @@ TEST_F(CalibrateCliTest, BadInputIsOneClearLine) {
   ExpectOneLineError("--models " + models_->string() + " --target no_such_thing", "no_such_thing");
   ExpectOneLineError("--models " + models_->string() + " --azimuths 0",
                      "azimuths: must be at least 1");
+  ExpectOneLineError("--models " + models_->string() + " --neighbours -1",
+                     "--neighbours: must be 0 or more");
   ExpectOneLineError("--models " + models_->string() + " --context vulkan",
                      "--context: unknown GL context 'vulkan'");
+}
+
+// With neighbours every bin is looked at twice as often: alone and among the neighbours.
+TEST_F(CalibrateCliTest, NeighboursAddALookAmongThemForEveryLookAlone) {
+  auto looks = [&](int neighbours) {
+    const RunResult run = RunCogrec("calibrate --models " + models_->string() +
+                                    " --distances 1.2 --angles 20 --lights 1 --azimuths 4"
+                                    " --neighbours " + std::to_string(neighbours) + " --out " +
+                                    out_.string());
+    EXPECT_EQ(run.status, 0) << run.stderr_text;
+    std::smatch match;
+    EXPECT_TRUE(std::regex_search(run.stdout_text, match, std::regex("of (\\d+) looks")))
+        << run.stdout_text;
+    return match.empty() ? -1 : std::stoi(match[1].str());
+  };
+  const int alone = looks(0);
+  EXPECT_GT(alone, 0);
+  EXPECT_EQ(looks(2), 2 * alone);
 }
 
 // search/detection_model.yaml is what `cogrec calibrate`, run as its `source:` line says on the
