@@ -17,3 +17,5 @@ cogrec_add_test(NAME adaptive_confidence_test SOURCES adaptive_confidence_test.c
   LIBS cogrec_recognition)
 cogrec_add_test(NAME adaptive_confidence_render_test SOURCES adaptive_confidence_render_test.cc
   LIBS cogrec_recognition cogrec_sim cogrec_training LABELS slow)
+cogrec_add_test(NAME glued_cup_test SOURCES glued_cup_test.cc LIBS cogrec_recognition cogrec_sim
+  LABELS slow)
