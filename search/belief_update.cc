@@ -66,6 +66,10 @@ class BoundedBox {
     hi_ = box.center_W + half;
   }
   const Box3d& box() const { return box_; }
+  // Whether the column at xy (W) passes through the box's axis-aligned bounds.
+  bool SpansColumn(const Eigen::Vector2d& xy) const {
+    return xy.x() >= lo_.x() && xy.y() >= lo_.y() && xy.x() <= hi_.x() && xy.y() <= hi_.y();
+  }
   bool Contains(const Eigen::Vector3d& q) const {
     if ((q.array() < lo_.array()).any() || (q.array() > hi_.array()).any()) return false;
     return box_.Contains(q);
@@ -211,15 +215,27 @@ std::vector<double> RegistryFactors(const ObjectRegistry& registry, const Search
     }
   }
   std::vector<double> factor(space.cell_count(), 1.0);
-  for (int c = 0; c < space.cell_count() && !others.empty(); ++c) {
-    const Eigen::Vector3d q = space.CellCenter(c);
+  // Column by column, against the boxes whose bounds the column passes through: most columns
+  // meet none.
+  std::vector<std::size_t> spanning;
+  for (int column = 0; column < space.column_count() && !others.empty(); ++column) {
+    const Eigen::Vector2d& xy = space.columns()[column].xy_W;
+    spanning.clear();
     for (std::size_t b = 0; b < others.size(); ++b) {
-      if (others[b].Contains(q)) factor[c] = std::min(factor[c], share[b]);
+      if (others[b].SpansColumn(xy)) spanning.push_back(b);
     }
-    if (factor[c] < 1.0 &&
-        std::any_of(candidates.begin(), candidates.end(),
-                    [&](const BoundedBox& box) { return box.Contains(q); })) {
-      factor[c] = 1.0;
+    if (spanning.empty()) continue;
+    for (int k = 0; k < space.cells_per_column(); ++k) {
+      const int c = column * space.cells_per_column() + k;
+      const Eigen::Vector3d q = space.CellCenter(c);
+      for (std::size_t b : spanning) {
+        if (others[b].Contains(q)) factor[c] = std::min(factor[c], share[b]);
+      }
+      if (factor[c] < 1.0 &&
+          std::any_of(candidates.begin(), candidates.end(),
+                      [&](const BoundedBox& box) { return box.Contains(q); })) {
+        factor[c] = 1.0;
+      }
     }
   }
   return factor;
