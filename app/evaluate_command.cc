@@ -1,7 +1,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "core/atomic_output.h"
+#include "app/json_file.h"
 #include "core/input_error.h"
 #include "recognition/feature_models.h"
 #include "sim/catalogue.h"
@@ -55,11 +54,7 @@ void WriteViews(const training::EvaluationReport& report, const EvaluateFlags& f
                                {"min_posterior", flags.min_posterior},
                                {"geometric_only", flags.geometric_only},
                                {"views", views}};
-  WriteAtomically(path, OutputKind::kFile, [&](const fs::path& staging) {
-    std::ofstream out(staging);
-    out << root.dump(1) << '\n';
-    if (!out) throw InputError(path + ": --json: cannot be written");
-  });
+  WriteJsonFile(path, root);
 }
 
 int RunEvaluate(const EvaluateFlags& flags) {
@@ -84,12 +79,7 @@ int RunEvaluate(const EvaluateFlags& flags) {
   if (!fs::exists(flags.models)) {
     throw InputError(flags.models + ": --models: no such file (write one with `cogrec train`)");
   }
-  if (!flags.json.empty()) {
-    const fs::path parent = fs::absolute(flags.json).parent_path();
-    if (!fs::is_directory(parent)) {
-      throw InputError(flags.json + ": --json: folder " + parent.string() + " does not exist");
-    }
-  }
+  if (!flags.json.empty()) CheckJsonFolder(flags.json);
   const recognition::ObjectModelSet models = recognition::ReadObjectModels(flags.models);
   const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
   std::vector<std::string> objects = flags.objects;

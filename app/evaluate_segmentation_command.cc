@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "core/atomic_output.h"
+#include "app/json_file.h"
 #include "core/input_error.h"
 #include "recognition/cloud_io.h"
 #include "recognition/front_end.h"
@@ -166,9 +165,7 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     throw InputError("give the scenes to score: --mosd PATH (real scenes) or --rendered N");
   }
   if (flags.rendered < 0) throw InputError("--rendered: must be 0 or more views");
-  if (!flags.json.empty() && !fs::is_directory(fs::absolute(flags.json).parent_path())) {
-    throw InputError(flags.json + ": --json: its folder does not exist");
-  }
+  if (!flags.json.empty()) CheckJsonFolder(flags.json);
   const recognition::FrontEndParams front_params = ParamsWithOverrides(flags.set);
   std::vector<fs::path> files;
   for (const std::string& argument : flags.mosd) {
@@ -215,11 +212,7 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
       row["ms"] = scene.ms;
       root["scenes"].push_back(row);
     }
-    WriteAtomically(flags.json, OutputKind::kFile, [&](const fs::path& staging) {
-      std::ofstream out(staging);
-      out << root.dump(1) << '\n';
-      if (!out) throw InputError(flags.json + ": --json: cannot be written");
-    });
+    WriteJsonFile(flags.json, root);
   }
   return 0;
 }

@@ -21,6 +21,7 @@ add_library(cogrec_recognition
   recognizer.cc
   scene_builder.cc
   octree.cc
+  polygon.cc
   segmentation.cc
   segmentation_score.cc
   mosd.cc

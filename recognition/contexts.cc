@@ -66,33 +66,25 @@ Plane FitLevelPlane(const std::vector<Eigen::Vector3d>& points, const std::vecto
   return plane;
 }
 
-// Whether the local surface normal at pixel i (from its right and lower neighbours `step_px`
-// away in the organized cloud) lies within kMaxPointTiltRad of n; nullopt where it cannot be
-// measured. A table top's points face up; a band of wall inside a level plane's inlier band at
-// long range faces sideways.
-std::optional<bool> IsLevelAt(const OrganizedCloud& cloud, int i, const Eigen::Vector3d& n,
-                              int step_px) {
-  const int u = i % cloud.width, v = i / cloud.width;
-  if (u + step_px >= cloud.width || v + step_px >= cloud.height) return std::nullopt;
-  const int right = i + step_px, down = i + step_px * cloud.width;
-  if (!cloud.IsValid(right) || !cloud.IsValid(down)) return std::nullopt;
-  const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
-  const Eigen::Vector3d normal =
-      (cloud.p_C[right].cast<double>() - p).cross(cloud.p_C[down].cast<double>() - p);
-  const double norm = normal.norm();
-  if (norm < 1e-12) return std::nullopt;
-  return std::abs(normal.dot(n)) / norm >= std::cos(kMaxPointTiltRad);
-}
-
-// Share of the points that are level (IsLevelAt) among those where it can be measured.
+// Share of the points whose local surface normal (from their right and lower neighbours
+// `step_px` away in the organized cloud) lies within kMaxPointTiltRad of n. A table top's points
+// face up; a band of wall inside a level plane's inlier band at long range faces sideways.
 double LevelPointShare(const OrganizedCloud& cloud, const std::vector<int>& pixels,
                        const Eigen::Vector3d& n, int step_px) {
+  const double cos_max = std::cos(kMaxPointTiltRad);
   int measured = 0, level = 0;
   for (int i : pixels) {
-    const std::optional<bool> is_level = IsLevelAt(cloud, i, n, step_px);
-    if (!is_level) continue;
+    const int u = i % cloud.width, v = i / cloud.width;
+    if (u + step_px >= cloud.width || v + step_px >= cloud.height) continue;
+    const int right = i + step_px, down = i + step_px * cloud.width;
+    if (!cloud.IsValid(right) || !cloud.IsValid(down)) continue;
+    const Eigen::Vector3d p = cloud.p_C[i].cast<double>();
+    const Eigen::Vector3d normal =
+        (cloud.p_C[right].cast<double>() - p).cross(cloud.p_C[down].cast<double>() - p);
+    const double norm = normal.norm();
+    if (norm < 1e-12) continue;
     ++measured;
-    level += *is_level;
+    if (std::abs(normal.dot(n)) / norm >= cos_max) ++level;
   }
   return measured == 0 ? 0.0 : static_cast<double>(level) / measured;
 }
@@ -161,11 +153,12 @@ SampleGrid SampleFrame(const OrganizedCloud& cloud, const std::optional<RigidTra
 }
 
 // Flood fill over the grid's 8-neighbours from the seed cells through the cells `passable` lets
-// through; returns the cells reached.
+// through and `reached` (one entry a grid cell) does not yet mark; returns the cells it reached
+// and marks them. Fills that share `reached` never cross each other's cells.
 template <typename Passable>
 std::vector<int> FloodFill(const SampleGrid& g, const std::vector<int>& seeds,
-                           const Passable& passable) {
-  std::vector<char> reached(g.cell_sample.size(), 0);
+                           const Passable& passable, std::vector<char>* reached_cells) {
+  std::vector<char>& reached = *reached_cells;
   std::vector<int> out, stack;
   for (int seed : seeds) {
     if (!reached[seed]) reached[seed] = 1, stack.push_back(seed);
@@ -192,20 +185,21 @@ std::vector<int> FloodFill(const SampleGrid& g, const std::vector<int>& seeds,
 // The plane's 8-connected patches of inlier samples, as sample indices, largest first.
 std::vector<std::vector<int>> InlierPatches(const SampleGrid& g, const std::vector<char>& is_inlier,
                                             const std::vector<int>& inliers) {
-  std::vector<char> labelled(g.samples.size(), 0);
+  // One `reached` for all patches: they are disjoint, and a seed already reached is skipped.
+  std::vector<char> reached(g.cell_sample.size(), 0);
   std::vector<std::vector<int>> patches;
   for (int seed : inliers) {
-    if (labelled[seed]) continue;
-    const std::vector<int> cells =
-        FloodFill(g, {g.CellOfPixel(g.sample_pixel[seed])}, [&](int cell) {
+    const int seed_cell = g.CellOfPixel(g.sample_pixel[seed]);
+    if (reached[seed_cell]) continue;
+    const std::vector<int> cells = FloodFill(
+        g, {seed_cell},
+        [&](int cell) {
           const int k = g.cell_sample[cell];
           return k >= 0 && is_inlier[k];
-        });
+        },
+        &reached);
     patches.emplace_back();
-    for (int cell : cells) {
-      labelled[g.cell_sample[cell]] = 1;
-      patches.back().push_back(g.cell_sample[cell]);
-    }
+    for (int cell : cells) patches.back().push_back(g.cell_sample[cell]);
   }
   std::stable_sort(patches.begin(), patches.end(),
                    [](const auto& a, const auto& b) { return a.size() > b.size(); });
@@ -223,14 +217,18 @@ std::vector<int> SupportingSurface(const OrganizedCloud& cloud, const SampleGrid
                                    const ContextParams& params) {
   std::vector<int> seeds;
   for (int k : patches.front()) seeds.push_back(g.CellOfPixel(g.sample_pixel[k]));
-  const std::vector<int> cells = FloodFill(g, seeds, [&](int cell) {
-    const int k = g.cell_sample[cell];
-    if (k >= 0 && is_inlier[k]) return true;
-    const int i = g.PixelOfCell(cell);
-    if (!cloud.IsValid(i)) return false;
-    const double h = plane.Distance(cloud.p_C[i].cast<double>());
-    return h > -BandM(params, cloud.p_C[i].z()) && h < params.max_object_height_m;
-  });
+  std::vector<char> reached_cells(g.cell_sample.size(), 0);
+  const std::vector<int> cells = FloodFill(
+      g, seeds,
+      [&](int cell) {
+        const int k = g.cell_sample[cell];
+        if (k >= 0 && is_inlier[k]) return true;
+        const int i = g.PixelOfCell(cell);
+        if (!cloud.IsValid(i)) return false;
+        const double h = plane.Distance(cloud.p_C[i].cast<double>());
+        return h > -BandM(params, cloud.p_C[i].z()) && h < params.max_object_height_m;
+      },
+      &reached_cells);
   std::vector<char> reached(g.samples.size(), 0);
   for (int cell : cells) {
     if (g.cell_sample[cell] >= 0) reached[g.cell_sample[cell]] = 1;

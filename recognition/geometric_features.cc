@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "recognition/polygon.h"
 
 namespace cogrec::recognition {
 namespace {
@@ -41,22 +42,12 @@ Polygon ConvexHull(Polygon points) {
   return hull;
 }
 
-double Area(const Polygon& polygon) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * std::abs(twice);
-}
-
 Eigen::Vector2d Centroid(const Polygon& polygon) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : polygon) mean += p;
   if (polygon.empty()) return mean;
   mean /= static_cast<double>(polygon.size());
-  const double area = Area(polygon);
+  const double area = PolygonArea(polygon);
   if (polygon.size() < 3 || area <= 0.0) return mean;
   // Area centroid of the triangle fan around the vertex mean.
   Eigen::Vector2d weighted = Eigen::Vector2d::Zero();
@@ -172,7 +163,7 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
   }
 
   const Polygon top_hull = ConvexHull(top_xy);
-  f.top_area_m2 = Area(top_hull);
+  f.top_area_m2 = PolygonArea(top_hull);
   std::tie(f.top_width_m, f.top_length_m) = MinAreaRectangle(top_hull);
   f.middle_width_m = MinAreaRectangle(ConvexHull(middle_xy)).first;
 
@@ -194,7 +185,7 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
     height_sum += column_tops[i].second;
     ++columns;
   }
-  f.volume_m3 = Area(ConvexHull(all_xy)) * std::max(0.0, height_sum / columns);
+  f.volume_m3 = PolygonArea(ConvexHull(all_xy)) * std::max(0.0, height_sum / columns);
 
   // Grid squares whose centres lie in the top hull, and how many of them hold a top cell.
   if (top_hull.size() >= 3) {

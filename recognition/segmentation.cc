@@ -50,12 +50,11 @@ bool Joinable(const Cell& a, const Cell& b, const SegmentationParams& params,
 }
 
 // What the straight gap between the nearest cells of two segments shows: its samples every
-// cell size, each classed by the measured point at its pixel.
+// cell size, each classed by the measured point at its pixel. A sample on one of the two
+// segments' own points, outside the image or without a reading says nothing and is not counted.
 struct GapSamples {
-  int own = 0;      // the pixel is one of the two segments' own points: says nothing
   int hidden = 0;   // a third surface, clearly nearer than the gap, hides it
   int visible = 0;  // the measured surface lies at or behind the gap: the gap is seen empty
-  int unknown = 0;  // no reading
 };
 
 GapSamples ClassifyGap(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float step_m,
@@ -69,16 +68,10 @@ GapSamples ClassifyGap(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float
     const Eigen::Vector3f q = a + gap * (static_cast<float>(k) / steps);
     const Eigen::Vector2d uv = K.Project(q.cast<double>());
     const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-    if (u < 0 || v < 0 || u >= cloud.width || v >= cloud.height) {
-      ++out.unknown;
-      continue;
-    }
+    if (u < 0 || v < 0 || u >= cloud.width || v >= cloud.height) continue;
     const int i = v * cloud.width + u;
-    if (part_of_pixel[i] == part_a || part_of_pixel[i] == part_b) {
-      ++out.own;
-    } else if (!cloud.IsValid(i)) {
-      ++out.unknown;
-    } else if (cloud.p_C[i].z() < q.z() - margin_m * std::max(1.0f, q.z() * q.z())) {
+    if (part_of_pixel[i] == part_a || part_of_pixel[i] == part_b || !cloud.IsValid(i)) continue;
+    if (cloud.p_C[i].z() < q.z() - margin_m * std::max(1.0f, q.z() * q.z())) {
       ++out.hidden;
     } else {
       ++out.visible;
@@ -112,12 +105,12 @@ float MeanRise(const Octree& octree, int c, int apart) {
   return count > 0 ? sum / count : 0.0f;
 }
 
-// One segment as the occluded-gap join sees it.
 // Nearest cells are sought among at most kProbe cells a segment; the normals near the gap are
 // averaged over kNearGapM around its ends [m].
 constexpr std::size_t kProbe = 200;
 constexpr float kNearGapM = 0.02f;
 
+// One segment as the occluded-gap join sees it.
 struct PartSummary {
   int root = -1;
   std::vector<int> cells;

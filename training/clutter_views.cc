@@ -167,7 +167,7 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
                                      table.center_m[1] + uniform(-0.5, 0.5) * table.size_m[1]);
     }
     if (!Fits(placed, candidate, table)) {
-      // A pair's second that does not fit gives up its first's pairing: start a new pair.
+      // Drawn again; a pair's second is drawn again for the same first.
       continue;
     }
     placed.push_back(candidate);
