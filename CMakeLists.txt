@@ -38,6 +38,7 @@ add_subdirectory(search)
 add_subdirectory(recognition)
 add_subdirectory(errand)
 add_subdirectory(training)
+add_subdirectory(study)
 add_subdirectory(models)
 add_subdirectory(app)
 

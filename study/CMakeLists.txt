@@ -1,0 +1,7 @@
+# Randomized occlusion studies (issue 13): generated worlds, paired planner comparisons, the
+# paper's Fig. 10, in parallel on one machine and as Slurm job arrays (docs/studies.md).
+
+# The report: statistics and summaries over a study directory's trials.jsonl. It reads only
+# JSON lines and writes summaries and plots; it simulates nothing.
+
+# The runner: study files, the world generator, findability from rendered labels, trials.

@@ -1,0 +1,1 @@
+# Tests of study/ (issue 13).
