@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand(
       "run", "Run an errand scenario on the simulated robot and write a report");
   actions[run] = cogrec::app::AddRunCommand(run);
+  CLI::App* study = app.add_subcommand(
+      "study", "Run a randomized study of many worlds and planners; merge shards; report");
+  actions[study] = cogrec::app::AddStudyCommand(study);
   CLI::App* render = app.add_subcommand(
       "render", "Render one Kinect frame of a world from a robot pose and write it to a directory");
   actions[render] = cogrec::app::AddRenderCommand(render);
@@ -61,6 +64,10 @@ int main(int argc, char** argv) {
   } catch (const cogrec::sim::GlContextError& e) {
     std::fprintf(stderr, "cogrec: the GL context could not start: %s\n", e.what());
     return 1;
+  } catch (const std::exception& e) {
+    // Not bad input that was foreseen: still one line and a non-zero exit, never an abort.
+    std::fprintf(stderr, "cogrec: internal error: %s\n", e.what());
+    return 3;
   }
   return 0;
 }

@@ -4,8 +4,9 @@ add_executable(cogrec_bench
   recognition_bench.cc
   render_bench.cc
   search_bench.cc
+  study_bench.cc
 )
 target_include_directories(cogrec_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cogrec_bench PRIVATE COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cogrec_bench PRIVATE cogrec_errand cogrec_sim cogrec_search cogrec_recognition benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(cogrec_bench PRIVATE cogrec_errand cogrec_sim cogrec_search cogrec_recognition cogrec_study benchmark::benchmark benchmark::benchmark_main)
 add_dependencies(cogrec_bench object_models)

@@ -195,6 +195,20 @@ std::vector<double> YamlReader::NumberList(const std::string& key,
   return numbers;
 }
 
+std::vector<std::string> YamlReader::StringList(const std::string& key,
+                                                const std::vector<std::string>& fallback) const {
+  YAML::Node value = Get(key);
+  if (!value) return fallback;
+  const std::string rule = "must be a non-empty list of names, got " + YamlOneLine(value);
+  if (!value.IsSequence() || value.size() == 0) Fail(key, rule);
+  std::vector<std::string> names;
+  for (const auto& item : value) {
+    if (!item.IsScalar() || item.Scalar().empty()) Fail(key, rule);
+    names.push_back(item.Scalar());
+  }
+  return names;
+}
+
 std::string YamlReader::ExistingPath(const std::string& key) const {
   const std::string relative = String(key);
   namespace fs = std::filesystem;

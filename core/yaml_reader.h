@@ -45,6 +45,9 @@ class YamlReader {
                               const std::vector<double>& fallback, bool positive = false) const;
   // A non-empty list of numbers of any length; `fallback` when the key is absent.
   std::vector<double> NumberList(const std::string& key, const std::vector<double>& fallback) const;
+  // A non-empty list of non-empty strings; `fallback` when the key is absent.
+  std::vector<std::string> StringList(const std::string& key,
+                                      const std::vector<std::string>& fallback) const;
   // A path relative to this file's folder, resolved; must exist.
   std::string ExistingPath(const std::string& key) const;
 

@@ -243,7 +243,7 @@ search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntr
 
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = Clock::now();
-  if (!fs::is_regular_file(options.models_path)) {
+  if (options.models == nullptr && !fs::is_regular_file(options.models_path)) {
     throw InputError("object models " + options.models_path +
                      ": no such file; build them (`ninja -C build object_models`) or train them "
                      "with `cogrec train --out FILE` and pass --models FILE");
@@ -266,8 +266,11 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   outcome.seed = options.seed.value_or(scenario.seed);
   inputs.search.random.seed = outcome.seed;
   // Everything that reads files comes before the bench starts rendering.
-  const recognition::ObjectModelSet models = recognition::ReadObjectModels(options.models_path);
-  const recognition::Recognizer recognizer(scenario.recognition, models, scenario.target);
+  recognition::ObjectModelSet read_models;
+  if (options.models == nullptr) read_models = recognition::ReadObjectModels(options.models_path);
+  const recognition::Recognizer recognizer(
+      scenario.recognition, options.models != nullptr ? *options.models : read_models,
+      scenario.target);
   inputs.detection = search::LoadDetectionModel(scenario.detection_model_path);
   const sim::Catalogue catalogue = sim::LoadCatalogue(scenario.world.catalogue_path);
   inputs.world = SearchWorldOf(scenario.world);

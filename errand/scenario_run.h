@@ -35,6 +35,8 @@ struct RunOptions {
   std::optional<unsigned> seed;        // overrides the scenario's
   sim::GlContextKind context = sim::GlContextKind::kOsmesa;
   std::string models_path;  // object models from `cogrec train`
+  // Models already read (a study reads them once per process); models_path is then not read.
+  const recognition::ObjectModelSet* models = nullptr;
   // Report directory, written whole or not at all; empty writes none.
   std::string out_dir;
   // One line per pose on stderr.

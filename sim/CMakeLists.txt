@@ -29,6 +29,7 @@ add_library(cogrec_sim
   sim_backend.cc
   test_bench.cc
   world_config.cc
+  world_writer.cc
 )
 target_include_directories(cogrec_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(cogrec_sim

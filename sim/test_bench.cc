@@ -80,6 +80,17 @@ int TestBench::UnoccludedPixelCount(int label, const RigidTransform& X_WC) {
   return static_cast<int>(std::count(images.labels.begin(), images.labels.end(), label));
 }
 
+std::vector<std::uint16_t> TestBench::RenderLabels(const RigidTransform& X_WC) {
+  RenderRequest request;
+  request.intrinsics = kinect_.rgb_intrinsics();
+  request.X_WC = X_WC;
+  request.color = false;
+  request.depth = false;
+  RenderImages images;
+  renderer_->Render(request, &images);
+  return std::move(images.labels);
+}
+
 TestBench::~TestBench() = default;
 
 Eigen::Vector3d TestBench::ObjectCentreW(const SettledObject& object) const {

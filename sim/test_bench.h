@@ -57,6 +57,10 @@ class TestBench {
   // front of it: its unoccluded size in that view. The bench's frames are not affected.
   int UnoccludedPixelCount(int label, const RigidTransform& X_WC);
 
+  // Ground truth for evaluators: the instance labels of the whole scene seen by the RGB camera at
+  // X_WC (no sensor effects, no colour or depth drawn). The bench's frames are not affected.
+  std::vector<std::uint16_t> RenderLabels(const RigidTransform& X_WC);
+
   // Renders the Kinect for a base pose and pan/tilt [rad]. Frame k of the bench draws its noise
   // from (seed, k): the same sequence of captures gives the same frames.
   SimFrame Capture(const BasePose2d& base, double pan_rad, double tilt_rad);

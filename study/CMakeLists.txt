@@ -5,3 +5,14 @@
 # JSON lines and writes summaries and plots; it simulates nothing.
 
 # The runner: study files, the world generator, findability from rendered labels, trials.
+add_library(cogrec_study
+  findability.cc
+  study_file.cc
+  study_runner.cc
+  trial_runner.cc
+  world_generator.cc
+)
+target_include_directories(cogrec_study PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cogrec_study
+  PUBLIC cogrec_errand cogrec_sim cogrec_search nlohmann_json::nlohmann_json
+  PRIVATE cogrec_training)

@@ -1,0 +1,188 @@
+// `cogrec study` end to end (issue 13): a study killed with SIGKILL and resumed equals an
+// uninterrupted run, shards merged equal the unsharded run, a trial's world file reruns to the
+// same result, and bad input is one line and a non-zero exit.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_cogrec.h"
+
+namespace cogrec::study {
+namespace {
+
+namespace fs = std::filesystem;
+using cogrec::testing::RunCogrec;
+
+const std::string kStudy = "tests/study/data/tiny_study.yaml";
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("cogrec_study_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// The trials of a directory by trial index, without their timings (the only values that differ
+// from run to run); every line must be whole and every trial appear once.
+std::map<int, std::string> Trials(const fs::path& dir) {
+  std::ifstream in(dir / "trials.jsonl");
+  std::map<int, std::string> trials;
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::json trial = nlohmann::json::parse(line);
+    for (const char* timing :
+         {"wall_time_s", "world_time_s", "capture_s", "recognition_s", "planning_s"}) {
+      trial.erase(timing);
+    }
+    const int index = trial["trial"].get<int>();
+    EXPECT_EQ(trials.count(index), 0u) << "trial " << index << " appears twice in " << dir;
+    trials[index] = trial.dump();
+  }
+  return trials;
+}
+
+int CompleteLines(const fs::path& file) {
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+std::map<int, std::string> RunWhole(const fs::path& out) {
+  const auto run = RunCogrec("study " + kStudy + " --out " + out.string() + " --jobs 2 --quiet");
+  EXPECT_EQ(run.status, 0) << run.stderr_text;
+  return Trials(out);
+}
+
+TEST(StudyCli, KilledWithItsProcessGroupAndResumedEqualsAnUninterruptedRun) {
+  const fs::path whole = TempDir("whole"), killed = TempDir("killed");
+  const std::map<int, std::string> expected = RunWhole(whole);
+  ASSERT_EQ(expected.size(), 12u);
+
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    if (::chdir(COGREC_SOURCE_DIR) != 0) ::_exit(127);
+    const std::string cogrec = std::string(COGREC_BIN_DIR) + "/cogrec";
+    ::execl(cogrec.c_str(), cogrec.c_str(), "study", kStudy.c_str(), "--out",
+            killed.c_str(), "--jobs", "2", "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  // Killed once a few trials are in, while others are in flight.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  while (CompleteLines(killed / "trials.jsonl") < 3 &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(::kill(-pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const int before = CompleteLines(killed / "trials.jsonl");
+  ASSERT_GE(before, 3);
+  ASSERT_LT(before, 12) << "the study ended before it was killed: nothing was tested";
+
+  const auto again = RunCogrec("study " + kStudy + " --out " + killed.string() + " --quiet");
+  ASSERT_NE(again.status, 0) << "an existing study directory needs --resume";
+  EXPECT_NE(again.stderr_text.find("--resume"), std::string::npos) << again.stderr_text;
+
+  const auto resumed =
+      RunCogrec("study " + kStudy + " --out " + killed.string() + " --jobs 2 --resume --quiet");
+  ASSERT_EQ(resumed.status, 0) << resumed.stderr_text;
+  EXPECT_EQ(Trials(killed), expected);
+
+  // Resuming a finished study runs nothing and changes nothing.
+  const auto idle =
+      RunCogrec("study " + kStudy + " --out " + killed.string() + " --resume --quiet");
+  ASSERT_EQ(idle.status, 0) << idle.stderr_text;
+  EXPECT_NE(idle.stdout_text.find("0 run now"), std::string::npos) << idle.stdout_text;
+  EXPECT_EQ(CompleteLines(killed / "trials.jsonl"), 12);
+  fs::remove_all(whole);
+  fs::remove_all(killed);
+}
+
+TEST(StudyCli, ThreeShardsMergedEqualTheUnshardedRunAndAWorldFileRerunsItsTrial) {
+  const fs::path whole = TempDir("unsharded"), shards = TempDir("shards");
+  const std::map<int, std::string> expected = RunWhole(whole);
+  ASSERT_EQ(expected.size(), 12u);
+  std::string dirs;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path dir = shards / ("shard-" + std::to_string(i));
+    const auto run = RunCogrec("study " + kStudy + " --out " + dir.string() + " --shard " +
+                               std::to_string(i) + "/3 --quiet");
+    ASSERT_EQ(run.status, 0) << run.stderr_text;
+    EXPECT_EQ(Trials(dir).size(), 4u) << "shard " << i;
+    dirs += " " + dir.string();
+  }
+  const auto merged = RunCogrec("study merge" + dirs + " --out " + (shards / "merged").string());
+  ASSERT_EQ(merged.status, 0) << merged.stderr_text;
+  EXPECT_EQ(Trials(shards / "merged"), expected);
+  // Merging a shard twice is refused.
+  const auto twice = RunCogrec("study merge" + dirs + " " + (shards / "shard-1").string() +
+                               " --out " + (shards / "twice").string());
+  EXPECT_NE(twice.status, 0);
+  EXPECT_NE(twice.stderr_text.find("also in"), std::string::npos) << twice.stderr_text;
+
+  // World 1's files rerun its proposed trial alone, to the same result.
+  const nlohmann::json trial = nlohmann::json::parse(expected.at(2));
+  ASSERT_EQ(trial["planner"], "proposed");
+  const fs::path rerun = shards / "rerun";
+  const auto run = RunCogrec("run " + (whole / "worlds/w00001/scenario.yaml").string() +
+                             " --planner proposed --quiet --out " + rerun.string());
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  std::ifstream result_file(rerun / "result.json");
+  const nlohmann::json result = nlohmann::json::parse(result_file);
+  EXPECT_EQ(result["found"], trial["found"]);
+  EXPECT_EQ(result["poses"], trial["poses"]);
+  EXPECT_EQ(result["path_length_m"], trial["path_length_m"]);
+  EXPECT_EQ(result["status"], trial["status"]);
+  fs::remove_all(whole);
+  fs::remove_all(shards);
+}
+
+TEST(StudyCli, BadInputIsOneLineAndANonZeroExit) {
+  const fs::path dir = TempDir("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "a_file") << "x";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"study no/such/study.yaml --out " + (dir / "o1").string(), "no/such/study.yaml"},
+      {"study " + kStudy + " --out " + (dir / "o2").string() + " --shard 4/3", "--shard"},
+      {"study " + kStudy + " --out " + (dir / "o3").string() + " --shard two", "--shard"},
+      {"study " + kStudy + " --out " + (dir / "o4").string() + " --jobs 0", "--jobs"},
+      {"study " + kStudy + " --out " + (dir / "a_file/out").string(), "a_file"},
+      {"study " + kStudy + " --out " + (dir / "o5").string() + " --models no_models.json",
+       "no_models.json"},
+      {"study " + kStudy, "--out"},
+      {"study merge " + (dir / "nothing_here").string() + " --out " + (dir / "m").string(),
+       "study.json"},
+  };
+  for (const Case& c : cases) {
+    const auto run = RunCogrec(c.args);
+    EXPECT_NE(run.status, 0) << c.args;
+    EXPECT_NE(run.stderr_text.find(c.message), std::string::npos) << c.args << "\n"
+                                                                 << run.stderr_text;
+    EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1)
+        << c.args << "\n" << run.stderr_text;
+    EXPECT_EQ(run.stderr_text.find("terminate"), std::string::npos) << run.stderr_text;
+  }
+  // Nothing was left behind as if it were a study.
+  EXPECT_FALSE(fs::exists(dir / "o2"));
+  EXPECT_FALSE(fs::exists(dir / "o5"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cogrec::study

@@ -1,0 +1,148 @@
+// The world generator of studies (issue 13): drawn worlds are valid world files, settle on the
+// bench, follow the distribution and are reproducible from their seed.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+#include "core/yaml_reader.h"
+#include "sim/test_bench.h"
+#include "sim/world_writer.h"
+#include "study/study_file.h"
+#include "study/world_generator.h"
+
+namespace cogrec::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+WorldDistribution Distribution(const std::string& yaml) {
+  const fs::path file = fs::temp_directory_path() / "cogrec_distribution.yaml";
+  std::ofstream(file) << "base: " << COGREC_SOURCE_DIR << "/worlds/homemate_room.yaml\n" << yaml;
+  return ReadWorldDistribution(YamlReader::LoadFile(file.string()), WorldDistribution{});
+}
+
+std::string WorldText(const sim::WorldConfig& world) {
+  const fs::path file = fs::temp_directory_path() / "cogrec_generated_world.yaml";
+  sim::WriteWorldFile(world, file.string());
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(WorldGenerator, SameSeedSameWorldOtherSeedOther) {
+  const WorldGenerator generator(Distribution("tables: {count: [1, 3], centred: false}\n"
+                                              "clutter: {count: [2, 6]}\n"),
+                                 "yellow_cup");
+  EXPECT_EQ(WorldText(generator.Make(17).world), WorldText(generator.Make(17).world));
+  EXPECT_NE(WorldText(generator.Make(17).world), WorldText(generator.Make(18).world));
+  EXPECT_NE(WorldText(generator.Make(17, 0).world), WorldText(generator.Make(17, 1).world));
+}
+
+TEST(WorldGenerator, WorldsFollowTheDistribution) {
+  const WorldGenerator generator(
+      Distribution("tables: {count: [1, 3], x_m: [0.6, 0.8], y_m: [0.6, 0.7], centred: false,"
+                   " gap_m: 0.6}\n"
+                   "clutter: {count: [2, 4]}\n"
+                   "occluders: {count: [1, 2], where: between_target_and_start}\n"
+                   "light_scale: [0.5, 0.9]\nrobot_start: random\n"),
+      "red_can");
+  int table_counts[4] = {0, 0, 0, 0};
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const GeneratedWorld drawn = generator.Make(seed);
+    const sim::WorldConfig& w = drawn.world;
+    ASSERT_GE(w.tables.size(), 1u);
+    ASSERT_LE(w.tables.size(), 3u);
+    ++table_counts[w.tables.size()];
+    for (std::size_t a = 0; a < w.tables.size(); ++a) {
+      EXPECT_GE(w.tables[a].size_m[0], 0.6);
+      EXPECT_LE(w.tables[a].size_m[0], 0.8);
+      for (std::size_t b = a + 1; b < w.tables.size(); ++b) {
+        const double gx = std::abs(w.tables[a].center_m[0] - w.tables[b].center_m[0]) -
+                          (w.tables[a].size_m[0] + w.tables[b].size_m[0]) / 2;
+        const double gy = std::abs(w.tables[a].center_m[1] - w.tables[b].center_m[1]) -
+                          (w.tables[a].size_m[1] + w.tables[b].size_m[1]) / 2;
+        EXPECT_GE(std::max(gx, gy), 0.6) << "seed " << seed << ": tables " << a << ", " << b;
+      }
+    }
+    int targets = 0;
+    for (const sim::ObjectConfig& o : w.objects) targets += o.model == "red_can";
+    EXPECT_EQ(targets, 1) << "seed " << seed;
+    EXPECT_GE(drawn.occluders, 1) << "seed " << seed;
+    EXPECT_GE(drawn.light_scale, 0.5);
+    EXPECT_LE(drawn.light_scale, 0.9);
+    EXPECT_GT(w.robot.start_x_m, 0.0);
+    EXPECT_LT(w.robot.start_x_m, w.room.width_m);
+  }
+  // Every table count of the interval is drawn.
+  EXPECT_GT(table_counts[1], 0);
+  EXPECT_GT(table_counts[2], 0);
+}
+
+TEST(WorldGenerator, WrittenWorldsLoadBackAndSettle) {
+  const WorldGenerator generator(
+      Distribution("tables: {count: [1, 2], centred: false}\n"
+                   "clutter: {count: [3, 6], placement: [apart, touching]}\n"
+                   "occluders: {count: [2, 2], where: around_target}\n"),
+      "yellow_cup");
+  int settled = 0;
+  const int worlds = 8;
+  for (std::uint32_t seed = 100; seed < 100 + worlds; ++seed) {
+    const GeneratedWorld drawn = generator.Make(seed);
+    const fs::path file = fs::temp_directory_path() / "cogrec_settle_world.yaml";
+    sim::WriteWorldFile(drawn.world, file.string());
+    const sim::WorldConfig loaded = sim::LoadWorldConfig(file.string());
+    ASSERT_EQ(loaded.objects.size(), drawn.world.objects.size());
+    ASSERT_EQ(loaded.tables.size(), drawn.world.tables.size());
+    // Written and read again: the same file.
+    EXPECT_EQ(WorldText(loaded), WorldText(drawn.world)) << "seed " << seed;
+    try {
+      sim::TestBench bench(loaded, sim::TestBenchOptions{});
+      EXPECT_EQ(bench.physics().objects().size(), loaded.objects.size());
+      ++settled;
+    } catch (const InputError& e) {
+      ADD_FAILURE() << "seed " << seed << " did not settle: " << e.what();
+    }
+  }
+  EXPECT_EQ(settled, worlds);
+}
+
+TEST(WorldGenerator, BadDistributionsNameTheKey) {
+  EXPECT_THROW(
+      {
+        try {
+          Distribution("tables: {count: [0, 4]}\n");
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("tables.count"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
+  EXPECT_THROW(Distribution("clutter: {placement: [stacked]}\n"), InputError);
+  EXPECT_THROW(Distribution("occluders: {where: behind_the_sofa}\n"), InputError);
+  EXPECT_THROW(Distribution("light_scale: [0.9, 0.5]\n"), InputError);
+  EXPECT_THROW(Distribution("colour: red\n"), InputError);
+  EXPECT_THROW(WorldGenerator(Distribution("clutter: {models: [no_such_model]}\n"), "yellow_cup"),
+               InputError);
+  EXPECT_THROW(WorldGenerator(Distribution(""), "cereal_box_a"), InputError);
+}
+
+TEST(StudyFile, WorldSeedsDependOnTheirCellOnly) {
+  const StudyConfig study =
+      LoadStudy(std::string(COGREC_SOURCE_DIR) + "/tests/study/data/tiny_study.yaml");
+  ASSERT_EQ(study.worlds(), 6);
+  EXPECT_EQ(study.trial_count(), 12);
+  const WorldKey key = KeyOf(study, 4);
+  EXPECT_EQ(study.conditions[key.condition].name, "hidden");
+  EXPECT_EQ(key.run, 1);
+  EXPECT_EQ(key.seed, Fnv1a32("5/hidden/yellow_cup/1"));
+  std::set<std::uint32_t> seeds;
+  for (int w = 0; w < study.worlds(); ++w) seeds.insert(KeyOf(study, w).seed);
+  EXPECT_EQ(seeds.size(), 6u);
+}
+
+}  // namespace
+}  // namespace cogrec::study
