@@ -3,5 +3,10 @@
 
 # The report: statistics and summaries over a study directory's trials.jsonl. It reads only
 # JSON lines and writes summaries and plots; it simulates nothing.
+add_library(cogrec_study_report
+  statistics.cc
+)
+target_include_directories(cogrec_study_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cogrec_study_report PUBLIC cogrec_core)
 
 # The runner: study files, the world generator, findability from rendered labels, trials.
