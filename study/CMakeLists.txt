@@ -4,9 +4,14 @@
 # The report: statistics and summaries over a study directory's trials.jsonl. It reads only
 # JSON lines and writes summaries and plots; it simulates nothing.
 add_library(cogrec_study_report
+  report.cc
+  report_input.cc
+  report_summary.cc
   statistics.cc
 )
 target_include_directories(cogrec_study_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cogrec_study_report PUBLIC cogrec_core)
+target_link_libraries(cogrec_study_report PUBLIC cogrec_core PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(cogrec_study_report PRIVATE
+  COGREC_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot-study")
 
 # The runner: study files, the world generator, findability from rendered labels, trials.
