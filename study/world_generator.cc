@@ -91,8 +91,8 @@ class Draw {
   double Uniform(double lo, double hi) {
     return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng_);
   }
-  double Uniform(const Interval& i) { return Uniform(i.lo, i.hi); }
-  int Count(const Interval& i) {
+  double Uniform(const Range& i) { return Uniform(i.lo, i.hi); }
+  int Count(const Range& i) {
     return std::uniform_int_distribution<int>(static_cast<int>(i.lo), static_cast<int>(i.hi))(rng_);
   }
   template <typename T>
@@ -104,7 +104,7 @@ class Draw {
   std::mt19937_64 rng_;
 };
 
-Interval ReadInterval(const YamlReader& reader, const std::string& key, const Interval& fallback,
+Range ReadInterval(const YamlReader& reader, const std::string& key, const Range& fallback,
                       bool whole) {
   if (!reader.Has(key)) return fallback;
   const std::vector<double> v = reader.Numbers(key, 2);

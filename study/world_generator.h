@@ -10,7 +10,7 @@
 namespace cogrec::study {
 
 // A closed interval a value is drawn from uniformly; lo == hi is a fixed value.
-struct Interval {
+struct Range {
   double lo = 0.0, hi = 0.0;
 };
 
@@ -39,22 +39,22 @@ enum class RobotStart {
 struct WorldDistribution {
   std::string base_world;  // resolved path
   // Tables: how many, their sizes; the first stands in the middle of the room when `centred`.
-  Interval table_count{1, 1};
-  Interval table_x_m{0.6, 0.6}, table_y_m{0.6, 0.6}, table_height_m{0.73, 0.73};
+  Range table_count{1, 1};
+  Range table_x_m{0.6, 0.6}, table_y_m{0.6, 0.6}, table_height_m{0.73, 0.73};
   bool centred = true;
   // Free floor between two tables, so that the base passes between them [m].
   double table_gap_m = 0.6;
   // Clutter per table (the target and occluders not counted) and which models it is drawn from
   // (empty: every catalogue model that is not the target and not an occluder).
-  Interval clutter_count{3, 6};
+  Range clutter_count{3, 6};
   std::vector<std::string> clutter_models;
   std::vector<ClutterPlacement> clutter_placements = {ClutterPlacement::kApart};
   // Occluders on the target's table.
-  Interval occluder_count{0, 0};
+  Range occluder_count{0, 0};
   std::vector<std::string> occluder_models;  // empty: every catalogue occluder
   OccluderPlacement occluders = OccluderPlacement::kNone;
   // Scales every light and the ambient level of the base world.
-  Interval light_scale{1.0, 1.0};
+  Range light_scale{1.0, 1.0};
   RobotStart start = RobotStart::kCorner;
 };
 
