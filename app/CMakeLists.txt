@@ -13,7 +13,7 @@ add_executable(cogrec
 target_include_directories(cogrec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
   CLI11::CLI11 ${OpenCV_LIBS})
-target_link_libraries(cogrec PRIVATE cogrec_errand cogrec_study)
+target_link_libraries(cogrec PRIVATE cogrec_errand cogrec_study cogrec_study_report)
 
 # The object models `cogrec run` uses by default: trained on the test bench by `cogrec train`
 # (3 distances x 16 azimuths x 2 lights, about 20 s on two cores), again whenever the binary, the

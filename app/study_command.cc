@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "core/input_error.h"
 #include "errand/scenario.h"
+#include "study/report.h"
 #include "study/study_file.h"
 #include "study/study_runner.h"
 
@@ -26,6 +27,11 @@ struct StudyFlags {
 struct MergeFlags {
   std::vector<std::string> dirs;
   std::string out;
+};
+
+struct ReportFlags {
+  std::string dir;
+  bool no_plots = false;
 };
 
 // "I/N" with 1 <= I <= N.
@@ -63,6 +69,7 @@ int RunStudyCommand(const StudyFlags& flags) {
 Action AddStudyCommand(CLI::App* study) {
   auto flags = std::make_shared<StudyFlags>();
   auto merge_flags = std::make_shared<MergeFlags>();
+  auto report_flags = std::make_shared<ReportFlags>();
   study->add_option("study", flags->study, "Study file, e.g. scenarios/fig10.yaml");
   study->add_option("--out", flags->out, "Study directory: study.json, trials.jsonl, worlds/");
   study->add_option("--jobs", flags->jobs, "Worker processes running trials in parallel")
@@ -90,7 +97,24 @@ Action AddStudyCommand(CLI::App* study) {
   merge->add_option("dirs", merge_flags->dirs, "Study directories")->required();
   merge->add_option("--out", merge_flags->out, "New directory for the merged study")->required();
 
-  return [study, merge, flags, merge_flags]() -> int {
+  CLI::App* report = study->add_subcommand(
+      "report", "Summarise a study directory: summary.json, summary.csv, fig10.md, plots/*.png");
+  report->add_option("dir", report_flags->dir, "Study directory")->required();
+  report->add_flag("--no-plots", report_flags->no_plots, "Only the summaries, no PNG plots");
+  report->footer(
+      "Per planner x condition: trials, success among findable trials with its 95 % Wilson "
+      "interval, poses (mean, median, maximum) and path length; the paired difference in poses "
+      "between proposed and each baseline with a 95 % interval (a miss counts as the budget plus "
+      "one); the Fig. 10 table; plots by scripts/plot-study (Debian's python3-matplotlib).");
+
+  return [study, merge, report, flags, merge_flags, report_flags]() -> int {
+    if (report->parsed()) {
+      study::ReportOptions options;
+      options.plots = !report_flags->no_plots;
+      const study::ReportFiles files = study::WriteStudyReport(report_flags->dir, options);
+      for (const std::string& file : files.written) std::printf("wrote %s\n", file.c_str());
+      return 0;
+    }
     if (merge->parsed()) {
       const int trials = study::MergeStudies(merge_flags->dirs, merge_flags->out);
       std::printf("merged %zu directories: %d trials in %s/trials.jsonl\n",

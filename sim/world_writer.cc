@@ -1,9 +1,11 @@
 #include "sim/world_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,19 +16,26 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
 
+// The shortest text that reads back as exactly `value` (0.6, not 0.59999999999999998).
+std::string Num(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
+  return std::string(text, end);
+}
+
 template <std::size_t N>
 void Numbers(YAML::Emitter& out, const char* key, const std::array<double, N>& values) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double v : values) out << v;
+  for (double v : values) out << Num(v);
   out << YAML::EndSeq;
 }
 
 void Room(YAML::Emitter& out, const RoomConfig& room) {
   out << YAML::Key << "room" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "width_m" << YAML::Value << room.width_m;
-  out << YAML::Key << "length_m" << YAML::Value << room.length_m;
-  out << YAML::Key << "wall_height_m" << YAML::Value << room.wall_height_m;
-  out << YAML::Key << "wall_thickness_m" << YAML::Value << room.wall_thickness_m;
+  out << YAML::Key << "width_m" << YAML::Value << Num(room.width_m);
+  out << YAML::Key << "length_m" << YAML::Value << Num(room.length_m);
+  out << YAML::Key << "wall_height_m" << YAML::Value << Num(room.wall_height_m);
+  out << YAML::Key << "wall_thickness_m" << YAML::Value << Num(room.wall_thickness_m);
   Numbers(out, "floor_rgb", room.floor_rgb);
   Numbers(out, "wall_rgb", room.wall_rgb);
   out << YAML::EndMap;
@@ -37,8 +46,8 @@ void Table(YAML::Emitter& out, const TableConfig& table) {
   out << YAML::Key << "name" << YAML::Value << table.name;
   Numbers(out, "center_m", table.center_m);
   Numbers(out, "size_m", table.size_m);
-  out << YAML::Key << "yaw_deg" << YAML::Value << table.yaw_rad * kDegPerRad;
-  out << YAML::Key << "top_thickness_m" << YAML::Value << table.top_thickness_m;
+  out << YAML::Key << "yaw_deg" << YAML::Value << Num(table.yaw_rad * kDegPerRad);
+  out << YAML::Key << "top_thickness_m" << YAML::Value << Num(table.top_thickness_m);
   Numbers(out, "rgb", table.rgb);
   out << YAML::EndMap;
 }
@@ -51,7 +60,7 @@ void Object(YAML::Emitter& out, const ObjectConfig& object) {
   out << YAML::Key << "table" << YAML::Value << p.table;
   if (p.fixed_xy_m) {
     Numbers(out, "xy_m", *p.fixed_xy_m);
-    out << YAML::Key << "yaw_deg" << YAML::Value << p.fixed_yaw_rad * kDegPerRad;
+    out << YAML::Key << "yaw_deg" << YAML::Value << Num(p.fixed_yaw_rad * kDegPerRad);
   } else {
     out << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginMap;
     Numbers(out, "center_m", p.region_center_m);
@@ -64,7 +73,7 @@ void Object(YAML::Emitter& out, const ObjectConfig& object) {
 void Light(YAML::Emitter& out, const LightConfig& light) {
   out << YAML::Flow << YAML::BeginMap;
   Numbers(out, "position_m", light.position_m);
-  out << YAML::Key << "intensity" << YAML::Value << light.intensity;
+  out << YAML::Key << "intensity" << YAML::Value << Num(light.intensity);
   Numbers(out, "rgb", light.rgb);
   out << YAML::EndMap;
 }
@@ -74,18 +83,24 @@ void Robot(YAML::Emitter& out, const RobotConfig& robot) {
   out << YAML::Key << "urdf" << YAML::Value
       << std::filesystem::absolute(robot.urdf_path).lexically_normal().string();
   out << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "x_m" << YAML::Value << robot.start_x_m;
-  out << YAML::Key << "y_m" << YAML::Value << robot.start_y_m;
-  out << YAML::Key << "yaw_deg" << YAML::Value << robot.start_yaw_rad * kDegPerRad;
+  out << YAML::Key << "x_m" << YAML::Value << Num(robot.start_x_m);
+  out << YAML::Key << "y_m" << YAML::Value << Num(robot.start_y_m);
+  out << YAML::Key << "yaw_deg" << YAML::Value << Num(robot.start_yaw_rad * kDegPerRad);
   out << YAML::EndMap;
-  out << YAML::Key << "pan_deg" << YAML::Value << robot.start_pan_rad * kDegPerRad;
-  out << YAML::Key << "tilt_deg" << YAML::Value << robot.start_tilt_rad * kDegPerRad;
+  out << YAML::Key << "pan_deg" << YAML::Value << Num(robot.start_pan_rad * kDegPerRad);
+  out << YAML::Key << "tilt_deg" << YAML::Value << Num(robot.start_tilt_rad * kDegPerRad);
   out << YAML::EndMap;
 }
 
 void Kinect(YAML::Emitter& out, const KinectParams& k) {
   out << YAML::Key << "kinect" << YAML::Value << YAML::BeginMap;
-  auto value = [&](const char* key, auto v) { out << YAML::Key << key << YAML::Value << v; };
+  auto value = [&](const char* key, auto v) {
+    if constexpr (std::is_same_v<decltype(v), double>) {
+      out << YAML::Key << key << YAML::Value << Num(v);
+    } else {
+      out << YAML::Key << key << YAML::Value << v;
+    }
+  };
   value("width", k.width);
   value("height", k.height);
   value("frame_rate_hz", k.frame_rate_hz);
@@ -120,7 +135,6 @@ void Kinect(YAML::Emitter& out, const KinectParams& k) {
 void WriteWorldFile(const WorldConfig& world, const std::string& path,
                     const std::string& comment) {
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
   out << YAML::BeginMap;
   out << YAML::Key << "seed" << YAML::Value << world.seed;
   out << YAML::Key << "catalogue" << YAML::Value
@@ -132,7 +146,7 @@ void WriteWorldFile(const WorldConfig& world, const std::string& path,
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
   for (const ObjectConfig& object : world.objects) Object(out, object);
   out << YAML::EndSeq;
-  out << YAML::Key << "ambient" << YAML::Value << world.ambient;
+  out << YAML::Key << "ambient" << YAML::Value << Num(world.ambient);
   out << YAML::Key << "lights" << YAML::Value << YAML::BeginSeq;
   for (const LightConfig& light : world.lights) Light(out, light);
   out << YAML::EndSeq;

@@ -50,8 +50,10 @@ WorldKey KeyOf(const StudyConfig& study, int world) {
   const int cell = world / study.trials;
   key.target = cell % static_cast<int>(study.targets.size());
   key.condition = cell / static_cast<int>(study.targets.size());
+  // 31 bits: world and scenario files take seeds as whole numbers up to 2^31 - 1.
   key.seed = Fnv1a32(std::to_string(study.seed) + "/" + study.conditions[key.condition].name +
-                     "/" + study.targets[key.target] + "/" + std::to_string(key.run));
+                     "/" + study.targets[key.target] + "/" + std::to_string(key.run)) &
+             0x7fffffffu;
   return key;
 }
 

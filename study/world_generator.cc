@@ -294,6 +294,46 @@ sim::ObjectConfig Placed(const std::string& name, const std::string& model,
   return object;
 }
 
+// The target at a random spot of `top` and up to `count` occluders where `where` says; the
+// objects placed, the target first (none when the target does not fit).
+std::vector<sim::ObjectConfig> PlaceTargetGroup(
+    const std::string& target_model, const WorldGenerator::Footprint& target_footprint,
+    const std::vector<WorldGenerator::Footprint>& occluder_footprints, OccluderPlacement where,
+    int count, const Eigen::Vector2d& start, TableTop* top, Draw* draw) {
+  std::vector<sim::ObjectConfig> objects;
+  const Rect target =
+      RectOf(target_footprint, RandomSpot(*top->table, draw), draw->Uniform(-kPi, kPi));
+  if (!top->TryAdd(target, kApartGapM)) return objects;
+  objects.push_back(Placed(target_model, target_model, *top->table, target));
+  const double target_radius = std::hypot(target.half_x, target.half_y);
+  const Eigen::Vector2d toward_start = (start - target.centre).normalized();
+  for (int i = 0; i < count; ++i) {
+    for (int tries = 0; tries < kPlacementTriesPerObject; ++tries) {
+      const WorldGenerator::Footprint& f = draw->Pick(occluder_footprints);
+      Eigen::Vector2d u = toward_start;
+      double lateral = draw->Uniform(-0.5, 0.5) * target_radius;
+      if (where == OccluderPlacement::kAroundTarget) {
+        const double bearing = draw->Uniform(-kPi, kPi);
+        u = Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+      } else if (i > 0) {
+        // Further occluders in front fan out sideways, alternately left and right.
+        lateral += ((i % 2) ? 1.0 : -1.0) * ((i + 1) / 2) * (2 * f.half_x_m + kApartGapM);
+      }
+      const Eigen::Vector2d across(-u.y(), u.x());
+      const double along = target_radius + f.half_y_m + draw->Uniform(kOccluderGapM, 0.04);
+      // Face-on to the line it blocks: the broad side (x) across it.
+      const Rect r = RectOf(f, target.centre + along * u + lateral * across,
+                            std::atan2(u.y(), u.x()) - kPi / 2);
+      if (top->TryAdd(r, kApartGapM, /*partner=*/0, kOccluderGapM)) {
+        objects.push_back(Placed("occluder_" + std::to_string(i + 1) + "_" + f.model, f.model,
+                                 *top->table, r));
+        break;
+      }
+    }
+  }
+  return objects;
+}
+
 }  // namespace
 
 GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
@@ -368,44 +408,22 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
   TableTop& top = tops[target_table];
   out.target_table = top.table->name;
 
-  // The target, then its occluders, then everyone's clutter.
-  Rect target;
-  bool placed = false;
-  for (int tries = 0; tries < kPlacementTriesPerObject && !placed; ++tries) {
-    target = RectOf(target_footprint_, RandomSpot(*top.table, &draw), draw.Uniform(-kPi, kPi));
-    placed = top.TryAdd(target, kApartGapM);
-  }
-  if (!placed) throw InputError("tables: the target does not fit on " + top.table->name);
-  w.objects.push_back(Placed(target_, target_, *top.table, target));
-
-  const double target_radius = std::hypot(target.half_x, target.half_y);
+  // The target with its occluders, then everyone's clutter.
   const int occluders = d.occluders == OccluderPlacement::kNone ? 0 : draw.Count(d.occluder_count);
-  const Eigen::Vector2d toward_start = (*start - target.centre).normalized();
-  for (int i = 0; i < occluders; ++i) {
-    for (int tries = 0; tries < kPlacementTriesPerObject; ++tries) {
-      const Footprint& f = draw.Pick(occluders_);
-      Eigen::Vector2d u = toward_start;
-      double lateral = draw.Uniform(-0.5, 0.5) * target_radius;
-      if (d.occluders == OccluderPlacement::kAroundTarget) {
-        const double bearing = draw.Uniform(-kPi, kPi);
-        u = Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-      } else if (i > 0) {
-        // Further occluders in front fan out sideways, alternately left and right.
-        lateral += ((i % 2) ? 1.0 : -1.0) * ((i + 1) / 2) * (2 * f.half_x_m + kApartGapM);
-      }
-      const Eigen::Vector2d across(-u.y(), u.x());
-      const double along = target_radius + f.half_y_m + draw.Uniform(kOccluderGapM, 0.04);
-      // Face-on to the line it blocks: the broad side (x) across it.
-      const Rect r = RectOf(f, target.centre + along * u + lateral * across,
-                            std::atan2(u.y(), u.x()) - kPi / 2);
-      if (top.TryAdd(r, kApartGapM, /*partner=*/0, kOccluderGapM)) {
-        w.objects.push_back(Placed("occluder_" + std::to_string(i + 1) + "_" + f.model, f.model,
-                                   *top.table, r));
-        ++out.occluders;
-        break;
-      }
+  std::vector<sim::ObjectConfig> group;
+  for (int tries = 0; tries < kPlacementTriesPerObject; ++tries) {
+    TableTop trial = top;
+    std::vector<sim::ObjectConfig> objects = PlaceTargetGroup(
+        target_, target_footprint_, occluders_, d.occluders, occluders, *start, &trial, &draw);
+    if (objects.size() > group.size()) {
+      group = std::move(objects);
+      top = std::move(trial);
     }
+    if (static_cast<int>(group.size()) == 1 + occluders) break;
   }
+  if (group.empty()) throw InputError("tables: the target does not fit on " + top.table->name);
+  out.occluders = static_cast<int>(group.size()) - 1;
+  w.objects = std::move(group);
 
   for (TableTop& t : tops) {
     const int wanted = draw.Count(d.clutter_count);

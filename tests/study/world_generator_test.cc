@@ -97,8 +97,16 @@ TEST(WorldGenerator, WrittenWorldsLoadBackAndSettle) {
     const sim::WorldConfig loaded = sim::LoadWorldConfig(file.string());
     ASSERT_EQ(loaded.objects.size(), drawn.world.objects.size());
     ASSERT_EQ(loaded.tables.size(), drawn.world.tables.size());
-    // Written and read again: the same file.
-    EXPECT_EQ(WorldText(loaded), WorldText(drawn.world)) << "seed " << seed;
+    // Angles go through degrees in the file: the first round trip may move the last bit of a
+    // yaw, after which the file is a fixed point.
+    for (std::size_t k = 0; k < loaded.objects.size(); ++k) {
+      EXPECT_NEAR(loaded.objects[k].placement.fixed_yaw_rad,
+                  drawn.world.objects[k].placement.fixed_yaw_rad, 1e-12);
+      EXPECT_EQ(loaded.objects[k].placement.fixed_xy_m, drawn.world.objects[k].placement.fixed_xy_m);
+    }
+    const std::string text = WorldText(loaded);
+    sim::WriteWorldFile(loaded, file.string());
+    EXPECT_EQ(WorldText(sim::LoadWorldConfig(file.string())), text) << "seed " << seed;
     try {
       sim::TestBench bench(loaded, sim::TestBenchOptions{});
       EXPECT_EQ(bench.physics().objects().size(), loaded.objects.size());
@@ -138,7 +146,7 @@ TEST(StudyFile, WorldSeedsDependOnTheirCellOnly) {
   const WorldKey key = KeyOf(study, 4);
   EXPECT_EQ(study.conditions[key.condition].name, "hidden");
   EXPECT_EQ(key.run, 1);
-  EXPECT_EQ(key.seed, Fnv1a32("5/hidden/yellow_cup/1"));
+  EXPECT_EQ(key.seed, Fnv1a32("5/hidden/yellow_cup/1") & 0x7fffffffu);
   std::set<std::uint32_t> seeds;
   for (int w = 0; w < study.worlds(); ++w) seeds.insert(KeyOf(study, w).seed);
   EXPECT_EQ(seeds.size(), 6u);
