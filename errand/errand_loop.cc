@@ -210,7 +210,7 @@ ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recog
         break;
       }
       if (++motion_failures >= params.max_motion_failures) {
-        result.status = search::PlanStatus::kAllPathsBlocked;
+        result.status = search::PlanStatus::kBaseFailed;
         result.message = "the base failed to move " + std::to_string(motion_failures) +
                          " times; last: " + move.message;
         result.path_length_m += travel_m;

@@ -3,9 +3,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 
 #include "core/input_error.h"
@@ -23,17 +27,54 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
   return nullptr;
 }
 
+// Checks the PCD header before PCL reads the file: PCL 1.13's reader crashes on a file without
+// one (an empty file, a binary one).
+void CheckPcdHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::map<std::string, std::size_t> entries;  // header key -> how many values follow it
+  std::string line;
+  for (int k = 0; k < 64 && std::getline(in, line); ++k) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    std::size_t values = 0;
+    for (std::string value; words >> value;) ++values;
+    entries[key] = values;
+    if (key == "DATA") break;
+  }
+  if (entries.empty()) throw InputError(path + ": is empty or not a PCD file (no header)");
+  for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS", "DATA"}) {
+    if (!entries.count(key) || entries[key] == 0) {
+      throw InputError(path + ": not a PCD file: its header has no " + key + " line");
+    }
+  }
+  for (const char* key : {"SIZE", "TYPE", "COUNT"}) {
+    if (entries.count(key) && entries[key] != entries["FIELDS"]) {
+      throw InputError(path + ": its header's " + key + " line has " +
+                       std::to_string(entries[key]) + " values for " +
+                       std::to_string(entries["FIELDS"]) + " FIELDS");
+    }
+  }
+}
+
 // Reads the file and checks that it is a 640 x 480 organized cloud.
 pcl::PCLPointCloud2 ReadOrganized(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(path + ": no such file");
   }
+  CheckPcdHeader(path);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
-  // PCL prints its own parse errors to stderr; ours is the one line that matters.
-  if (reader.read(path, blob) < 0) {
-    throw InputError(path + ": not a readable PCD file");
+  // PCL would print its own parse errors to stderr; ours is the one line, with PCL's reason.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  const int status = reader.read(path, blob);
+  pcl::console::setVerbosityLevel(verbosity);
+  if (status < 0) {
+    throw InputError(path + ": not a readable PCD file (truncated, or its header does not match "
+                     "its data)");
   }
   const std::string needed = "; cogrec needs a 640 x 480 organized cloud";
   if (blob.height <= 1) {
@@ -43,6 +84,23 @@ pcl::PCLPointCloud2 ReadOrganized(const std::string& path) {
   if (blob.width != kWidth || blob.height != kHeight) {
     throw InputError(path + ": is " + std::to_string(blob.width) + " x " +
                      std::to_string(blob.height) + needed);
+  }
+  // The header's layout must fit the bytes that were read: a truncated file or a header that lies
+  // about its points would otherwise be read past its end.
+  const std::size_t promised = static_cast<std::size_t>(blob.row_step) * blob.height;
+  if (blob.point_step == 0 || blob.row_step < static_cast<std::size_t>(blob.width) * blob.point_step ||
+      blob.data.size() < promised) {
+    throw InputError(path + ": holds " + std::to_string(blob.data.size()) +
+                     " bytes of points where its header promises " + std::to_string(promised) +
+                     " (" + std::to_string(blob.width) + " x " + std::to_string(blob.height) +
+                     " points of " + std::to_string(blob.point_step) +
+                     " bytes): truncated, or a header that does not match the data");
+  }
+  for (const pcl::PCLPointField& field : blob.fields) {
+    if (static_cast<std::size_t>(field.offset) + 4 > blob.point_step) {
+      throw InputError(path + ": field " + field.name + " lies outside a point's " +
+                       std::to_string(blob.point_step) + " bytes (its header does not add up)");
+    }
   }
   return blob;
 }

@@ -143,6 +143,7 @@ const char* ToString(PlanStatus status) {
     case PlanStatus::kAllPathsBlocked: return "every candidate pose's path is blocked";
     case PlanStatus::kMassExhausted: return "remaining probability mass exhausted";
     case PlanStatus::kBudgetExhausted: return "pose budget exhausted";
+    case PlanStatus::kBaseFailed: return "the base failed to move";
   }
   return "unknown";
 }

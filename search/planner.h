@@ -24,6 +24,7 @@ enum class PlanStatus {
   kAllPathsBlocked,     // every candidate pose's path is blocked
   kMassExhausted,       // too little probability left that the target is in Ω unseen
   kBudgetExhausted,     // the pose budget is spent
+  kBaseFailed,          // the robot's base failed to move too many times (reported by the loop)
 };
 const char* ToString(PlanStatus status);
 

@@ -415,13 +415,11 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
       gl.Uniform1ui(label_location, instance.label);
       gl.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : r.white_texture);
     }
+    // Open or badly wound meshes are drawn from both sides.
     if (instance.cull_back_faces) {
       gl.Enable(GL_CULL_FACE);
     } else {
-      // The projection keeps the optical frame's y (down) as window rows, which mirrors the image:
-  // a face counter-clockwise seen from outside is clockwise in window coordinates.
-  gl.FrontFace(GL_CW);
-  gl.CullFace(GL_BACK);
+      gl.Disable(GL_CULL_FACE);
     }
     gl.BindVertexArray(mesh.vao);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

@@ -8,6 +8,10 @@
 
 #include "errand/scenario.h"
 #include "errand/scenario_run.h"
+#include "search/detection_model.h"
+#include "sim/catalogue.h"
+#include "sim/sim_backend.h"
+#include "sim/test_bench.h"
 
 namespace cogrec::errand {
 namespace {
@@ -135,6 +139,55 @@ TEST(ErrandScenarioTest, SameSeedSameResult) {
     }
   }
   EXPECT_EQ(a.json.dump(), b.json.dump());
+}
+
+// A robot whose base never moves: every look works, every motion stops where it stands.
+class StuckBase : public RobotBackend {
+ public:
+  explicit StuckBase(RobotBackend* inner) : inner_(inner) {}
+
+ private:
+  RgbdFrame DoCapture() override { return inner_->Capture(); }
+  MoveResult DoMoveBase(const BasePose2d&) override {
+    ++moves;
+    return {MoveResult::Status::kCollision, inner_->base_pose(), "the bumper is pressed"};
+  }
+  void DoSetPanTilt(double pan_rad, double tilt_rad) override {
+    inner_->SetPanTilt(pan_rad, tilt_rad);
+  }
+  BasePose2d DoGetBasePose() const override { return inner_->base_pose(); }
+
+  RobotBackend* inner_;
+
+ public:
+  int moves = 0;
+};
+
+TEST(ErrandScenarioTest, ABaseThatCannotMoveEndsTheRunAsSuchNotAsBlockedPaths) {
+  const Scenario scenario =
+      LoadScenario(std::string(COGREC_SOURCE_DIR) + "/scenarios/paper_case_study.yaml");
+  const recognition::Recognizer recognizer(
+      scenario.recognition, recognition::ReadObjectModels(DefaultObjectModelsPath()),
+      scenario.target);
+  sim::TestBench bench(scenario.world, sim::TestBenchOptions{});
+  sim::SimBackend sim_robot(&bench);
+  StuckBase robot(&sim_robot);
+  ErrandInputs inputs;
+  inputs.search = scenario.search;
+  inputs.detection = search::LoadDetectionModel(scenario.detection_model_path);
+  inputs.world = SearchWorldOf(scenario.world);
+  inputs.target = TargetPriorOf(scenario.world, sim::LoadCatalogue(scenario.world.catalogue_path),
+                                scenario.target);
+  inputs.camera = CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
+                                bench.kinect().params().MinRangeM(),
+                                bench.kinect().params().MaxRangeM());
+  ErrandParams params;
+  const ErrandResult result = RunErrand(robot, recognizer, inputs, params);
+  EXPECT_FALSE(result.found);
+  EXPECT_EQ(result.status, search::PlanStatus::kBaseFailed) << result.message;
+  EXPECT_NE(result.message.find("the bumper is pressed"), std::string::npos) << result.message;
+  EXPECT_EQ(robot.moves, params.max_motion_failures);
+  EXPECT_EQ(result.path_length_m, 0.0);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // Contract test of the renderer on each GL context (OSMesa and EGL): geometry, labels, light.
 #include "sim/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "sim/mesh.h"
 #include "tests/sim/render_rig.h"
 
 namespace cogrec::sim {
@@ -105,6 +107,40 @@ TEST_P(RendererContractTest, LightLevelChangesTheImage) {
   renderer_.Render(request, &dim);
   const std::size_t centre = (240 * 640 + 320) * 3;
   EXPECT_GT(bright.radiance_rgb[centre], 5.0 * dim.radiance_rgb[centre]);
+}
+
+TEST_P(RendererContractTest, OpenMeshDrawnAfterACulledOneShowsItsBackFace) {
+  // A culled closed box to the left, then a single square (an open mesh) to the right whose one
+  // face looks away from the camera: it must be drawn from behind, whatever was drawn before it.
+  const int box = renderer_.AddMesh(MakeBoxMesh({0.2f, 0.2f, 0.2f}, {0.5f, 0.5f, 0.5f}));
+  Mesh square;
+  square.positions = {{-0.2f, -0.2f, 0.0f}, {0.2f, -0.2f, 0.0f}, {0.2f, 0.2f, 0.0f},
+                      {-0.2f, 0.2f, 0.0f}};
+  // Counter-clockwise seen from +z, i.e. facing away from a camera at the origin looking down +z
+  // at z = 2.
+  square.indices = {0, 1, 2, 0, 2, 3};
+  square.normals.assign(4, Eigen::Vector3f(0, 0, 1));
+  square.uvs.assign(4, Eigen::Vector2f(0, 0));
+  const int open = renderer_.AddMesh(square);
+  RenderInstance culled;
+  culled.mesh_id = box;
+  culled.X_WO.translation() = Eigen::Vector3d(-0.4, 0, 1.5);  // nearer: drawn first
+  culled.label = 1;
+  culled.cull_back_faces = true;
+  RenderInstance both_sides;
+  both_sides.mesh_id = open;
+  both_sides.X_WO.translation() = Eigen::Vector3d(0.4, 0, 2.0);
+  both_sides.label = 2;
+  renderer_.SetInstances({culled, both_sides});
+  RenderRequest request;
+  request.intrinsics = kinect_.rgb_intrinsics();
+  RenderImages images;
+  renderer_.Render(request, &images);
+  const long box_px = std::count(images.labels.begin(), images.labels.end(), 1);
+  const long square_px = std::count(images.labels.begin(), images.labels.end(), 2);
+  EXPECT_GT(box_px, 1000);
+  // 0.4 m at 2 m with f = 525 px: about 105 x 105 px.
+  EXPECT_GT(square_px, 9000) << "the open square was culled";
 }
 
 INSTANTIATE_TEST_SUITE_P(BothContexts, RendererContractTest,
