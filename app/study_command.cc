@@ -116,9 +116,12 @@ Action AddStudyCommand(CLI::App* study) {
       return 0;
     }
     if (merge->parsed()) {
-      const int trials = study::MergeStudies(merge_flags->dirs, merge_flags->out);
-      std::printf("merged %zu directories: %d trials in %s/trials.jsonl\n",
-                  merge_flags->dirs.size(), trials, merge_flags->out.c_str());
+      const study::MergeSummary merged = study::MergeStudies(merge_flags->dirs, merge_flags->out);
+      std::printf("merged %zu directories: %d of the study's %d trials in %s/trials.jsonl%s\n",
+                  merge_flags->dirs.size(), merged.trials, merged.expected,
+                  merge_flags->out.c_str(),
+                  merged.trials < merged.expected ? " (not all: a shard is missing or unfinished)"
+                                                  : "");
       return 0;
     }
     if (flags->study.empty()) {

@@ -415,7 +415,7 @@ StudyRunSummary RunStudy(const StudyConfig& study, const StudyRunOptions& option
   return summary;
 }
 
-int MergeStudies(const std::vector<std::string>& dirs, const std::string& out_dir) {
+MergeSummary MergeStudies(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InputError("cogrec study merge: give the study directories to merge");
   nlohmann::json study;
   std::map<long long, nlohmann::json> trials;
@@ -469,7 +469,10 @@ int MergeStudies(const std::vector<std::string>& dirs, const std::string& out_di
   file << text;
   file.close();
   if (!file) throw InputError((out / kTrialsFile).string() + ": cannot write it");
-  return static_cast<int>(trials.size());
+  MergeSummary summary;
+  summary.trials = static_cast<int>(trials.size());
+  summary.expected = study.value("trials", 0);
+  return summary;
 }
 
 }  // namespace cogrec::study

@@ -43,8 +43,12 @@ std::vector<nlohmann::json> ReadTrialLines(const std::string& dir, bool repair =
 
 // Joins study directories of one study (the shards of a study, or runs of disjoint parts) into
 // out_dir: their study.json must agree apart from the shard, no trial may appear twice; the
-// trials are written sorted by trial index, and the worlds' files are copied. Returns the number
-// of trials. Throws InputError naming the directory at fault.
-int MergeStudies(const std::vector<std::string>& dirs, const std::string& out_dir);
+// trials are written sorted by trial index, and the worlds' files are copied. Throws InputError
+// naming the directory at fault.
+struct MergeSummary {
+  int trials = 0;    // merged
+  int expected = 0;  // the study's, from study.json
+};
+MergeSummary MergeStudies(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace cogrec::study

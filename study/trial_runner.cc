@@ -108,6 +108,16 @@ const WorldGenerator& TrialRunner::GeneratorFor(const WorldKey& key) {
   return *generator;
 }
 
+// `message` with the study directory's own paths relative to it, so that a trial's error reads
+// the same whichever directory (a shard's, a local run's) it ran in.
+std::string TrialRunner::Relative(std::string message) const {
+  const std::string prefix = out_dir_ + "/";
+  for (std::size_t at; (at = message.find(prefix)) != std::string::npos;) {
+    message.erase(at, prefix.size());
+  }
+  return message;
+}
+
 void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Emit& emit) {
   const WorldKey key = KeyOf(study_, world);
   const std::string dir = WorldDir(out_dir_, world);
@@ -115,7 +125,7 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
   auto fail_all = [&](const std::string& why) {
     for (int p : planners) {
       nlohmann::json line = TrialHead(study_, key, p);
-      line["error"] = why;
+      line["error"] = Relative(why);
       emit(line);
     }
   };
@@ -192,7 +202,7 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
       line["recognition_s"] = recognition_ms / 1000.0;
       line["planning_s"] = planning_ms / 1000.0;
     } catch (const std::exception& e) {
-      line["error"] = e.what();
+      line["error"] = Relative(e.what());
     }
     line["wall_time_s"] = SecondsSince(start);
     line["world_time_s"] = world_time_s;

@@ -37,6 +37,7 @@ class TrialRunner {
 
  private:
   const WorldGenerator& GeneratorFor(const WorldKey& key);
+  std::string Relative(std::string message) const;
 
   const StudyConfig& study_;
   std::string out_dir_;

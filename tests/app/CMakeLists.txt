@@ -17,3 +17,5 @@ add_dependencies(evaluate_cli_test cogrec object_models)
 cogrec_add_test(NAME run_cli_test SOURCES run_cli_test.cc
   LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(run_cli_test cogrec object_models)
+cogrec_add_test(NAME bad_input_test SOURCES bad_input_test.cc LABELS slow)
+add_dependencies(bad_input_test cogrec)
