@@ -2,6 +2,7 @@
 add_library(cogrec_core
   atomic_output.cc
   camera_intrinsics.cc
+  depth_registration.cc
   input_error.cc
   yaml_reader.cc
 )

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "core/depth_registration.h"
 #include "core/input_error.h"
 #include "sim/parallel_rows.h"
 
@@ -285,44 +286,19 @@ void KinectModel::ApplyProjectorShadow(const RenderImages& depth_view,
 
 void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTransform& X_CD,
                                 std::vector<float>* registered_m, int max_threads) const {
-  const int W = params_.width;
-  const int H = params_.height;
-  const std::size_t pixels = static_cast<std::size_t>(W) * H;
+  const std::size_t pixels = static_cast<std::size_t>(params_.width) * params_.height;
   const CameraIntrinsics K_depth = depth_intrinsics();
   const CameraIntrinsics K_rgb = rgb_intrinsics();
-  // Rays of the depth camera's columns and rows, and the transform, in float.
-  std::vector<float> ray_x(W), ray_y(H);
-  for (int u = 0; u < W; ++u) ray_x[u] = static_cast<float>((u - K_depth.cx) / K_depth.fx);
-  for (int v = 0; v < H; ++v) ray_y[v] = static_cast<float>((v - K_depth.cy) / K_depth.fy);
-  const Eigen::Matrix3f R = X_CD.linear().cast<float>();
-  const Eigen::Vector3f t = X_CD.translation().cast<float>();
-  const float fx = static_cast<float>(K_rgb.fx), fy = static_cast<float>(K_rgb.fy);
-  const float cx = static_cast<float>(K_rgb.cx), cy = static_cast<float>(K_rgb.cy);
   // The nearest depth per RGB pixel, +infinity where none lands. Bands of source rows can land
   // on the same RGB pixel, so each band keeps its own z-buffer (no atomics) and the first is
   // then the minimum of all: the result is the same however the rows are split.
   constexpr float kFar = std::numeric_limits<float>::infinity();
-  const int bands = RowBandCount(H, max_threads);
+  const int bands = RowBandCount(params_.height, max_threads);
   registered_m->assign(pixels, kFar);
   std::vector<std::vector<float>> band_zbuffers(bands - 1, std::vector<float>(pixels, kFar));
-  ParallelRows(H, max_threads, [&](int band, int row_begin, int row_end) {
+  ParallelRows(params_.height, max_threads, [&](int band, int row_begin, int row_end) {
     float* zbuffer = band == 0 ? registered_m->data() : band_zbuffers[band - 1].data();
-    for (int v = row_begin; v < row_end; ++v) {
-      for (int u = 0; u < W; ++u) {
-        const float z = depth_m[static_cast<std::size_t>(v) * W + u];
-        if (!(z > 0.0f)) continue;
-        const float x = ray_x[u] * z, y = ray_y[v] * z;
-        const float xc = R(0, 0) * x + R(0, 1) * y + R(0, 2) * z + t.x();
-        const float yc = R(1, 0) * x + R(1, 1) * y + R(1, 2) * z + t.y();
-        const float zc = R(2, 0) * x + R(2, 1) * y + R(2, 2) * z + t.z();
-        if (zc <= 0.0f) continue;
-        const int ur = RoundToInt(fx * xc / zc + cx);
-        const int vr = RoundToInt(fy * yc / zc + cy);
-        if (ur < 0 || vr < 0 || ur >= W || vr >= H) continue;
-        float& nearest = zbuffer[static_cast<std::size_t>(vr) * W + ur];
-        nearest = std::min(nearest, zc);
-      }
-    }
+    ReprojectDepthRows(depth_m, K_depth, K_rgb, X_CD, row_begin, row_end, zbuffer);
   });
   float* out = registered_m->data();
   for (const std::vector<float>& zbuffer : band_zbuffers) {
