@@ -39,6 +39,7 @@ add_subdirectory(recognition)
 add_subdirectory(errand)
 add_subdirectory(training)
 add_subdirectory(study)
+add_subdirectory(hw)
 add_subdirectory(models)
 add_subdirectory(app)
 
