@@ -4,6 +4,7 @@ add_executable(cogrec
   evaluate_command.cc
   evaluate_segmentation_command.cc
   main.cc
+  record_command.cc
   recognize_command.cc
   render_command.cc
   run_command.cc
@@ -14,6 +15,7 @@ target_include_directories(cogrec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
   CLI11::CLI11 ${OpenCV_LIBS})
 target_link_libraries(cogrec PRIVATE cogrec_errand cogrec_study cogrec_study_report)
+target_link_libraries(cogrec PRIVATE cogrec_hw_kinect nlohmann_json::nlohmann_json)
 
 # The object models `cogrec run` uses by default: trained on the test bench by `cogrec train`
 # (3 distances x 16 azimuths x 2 lights, about 20 s on two cores), again whenever the binary, the

@@ -31,6 +31,7 @@ Action AddCalibrateCommand(CLI::App* parent);
 Action AddEvaluateCommand(CLI::App* parent);
 Action AddEvaluateSegmentationCommand(CLI::App* parent);
 Action AddRunCommand(CLI::App* parent);
+Action AddRecordCommand(CLI::App* parent);
 Action AddStudyCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand(
       "run", "Run an errand scenario on the simulated robot and write a report");
   actions[run] = cogrec::app::AddRunCommand(run);
+  CLI::App* record = app.add_subcommand(
+      "record", "Run a scenario and write its frames as a libfreenect (fakenect) Kinect dump");
+  actions[record] = cogrec::app::AddRecordCommand(record);
   CLI::App* study = app.add_subcommand(
       "study", "Run a randomized study of many worlds and planners; merge shards; report");
   actions[study] = cogrec::app::AddStudyCommand(study);

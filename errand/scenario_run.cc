@@ -295,6 +295,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     const LookObserver observer = [&](const LookRecord& look) {
       if (options.progress) std::fprintf(stderr, "%s\n", ProgressLine(look.step).c_str());
       truths.push_back(EvaluateLook(look, names, &bench, robot));
+      if (options.on_look) options.on_look(look);
       if (staging == nullptr) return;
       const std::string name = PoseName(look.step.pose);
       char label[64];

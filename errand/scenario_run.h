@@ -41,6 +41,9 @@ struct RunOptions {
   std::string out_dir;
   // One line per pose on stderr.
   bool progress = false;
+  // Called after each look with its record (the frame as the backend delivered it), after the
+  // report's own observer; `cogrec record` writes the frames from it.
+  LookObserver on_look;
 };
 
 struct RunOutcome {

@@ -1,0 +1,147 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/atomic_output.h"
+#include "core/input_error.h"
+#include "errand/scenario.h"
+#include "errand/scenario_run.h"
+#include "hw/fakenect_dump.h"
+#include "hw/kinect_registration.h"
+#include "sim/gl/gl_context.h"
+
+namespace cogrec::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RecordFlags {
+  std::string scenario;
+  std::string fakenect;
+  std::string planner;
+  std::optional<unsigned> seed;
+  std::string context = "osmesa";
+  std::string models = errand::DefaultObjectModelsPath();
+  bool quiet = false;
+};
+
+nlohmann::json RowMajor(const RigidTransform& X) {
+  nlohmann::json m = nlohmann::json::array();
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 4; ++col) m.push_back(X.matrix()(row, col));
+  }
+  return m;
+}
+
+// The bench's Kinect as the driver needs it on replay: its disparity model and both cameras.
+hw::KinectRegistration RegistrationOf(const sim::KinectParams& kinect, const RgbdFrame& frame) {
+  hw::KinectRegistration r;
+  r.depth = frame.depth_intrinsics;
+  r.rgb = frame.rgb_intrinsics;
+  r.X_CD = frame.X_WC.inverse() * frame.X_WD;
+  r.disparity_offset = kinect.disparity_offset;
+  r.disparity_subpixels = kinect.disparity_subpixels;
+  r.baseline_m = kinect.baseline_m;
+  // An ideal bench cuts no range: every representable level is a reading.
+  r.min_range_m = kinect.ideal ? 1e-3 : kinect.MinRangeM();
+  r.max_range_m = kinect.ideal ? 1e3 : kinect.MaxRangeM();
+  return r;
+}
+
+int RunRecord(const RecordFlags& flags) {
+  const fs::path dir(flags.fakenect);
+  if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir))) {
+    throw InputError("--fakenect " + flags.fakenect + ": exists and is not an empty directory; "
+                     "choose another");
+  }
+  errand::RunOptions options;
+  options.context = sim::ParseGlContextKind(flags.context, "--context");
+  if (!flags.planner.empty()) options.planner = flags.planner;
+  options.seed = flags.seed;
+  options.models_path = flags.models;
+  options.progress = !flags.quiet;
+  const errand::Scenario scenario = errand::LoadScenario(flags.scenario);
+  std::size_t looks = 0;
+  WriteAtomically(dir, OutputKind::kDirectory, [&](const fs::path& staging) {
+    hw::FakenectDumpWriter writer(staging);
+    nlohmann::json frames = nlohmann::json::array();
+    options.on_look = [&](const errand::LookRecord& look) {
+      const RgbdFrame& frame = look.frame;
+      if (frames.empty()) {
+        hw::WriteKinectRegistration(RegistrationOf(scenario.world.kinect, frame),
+                                    staging / "kinect_registration.json");
+      }
+      // Gravity in the depth optical frame, as the accelerometer of a Kinect at rest reads it.
+      const Eigen::Vector3d gravity_D =
+          frame.X_WD.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -hw::kStandardGravity);
+      // Host time [s] paces the replay; the device timestamp is the bench's time in [us].
+      const double time_s = 1.0 + frame.timestamp_s;
+      const auto timestamp = static_cast<std::uint32_t>(std::lround(frame.timestamp_s * 1e6));
+      const hw::FakenectDumpWriter::FrameFiles files =
+          writer.Append(time_s, timestamp, frame.raw_disparity, frame.rgb, gravity_D);
+      frames.push_back({{"pose", look.step.pose},
+                        {"time_s", time_s},
+                        {"timestamp", timestamp},
+                        {"accel", files.accel},
+                        {"rgb", files.rgb},
+                        {"depth", files.depth},
+                        {"X_WC", RowMajor(frame.X_WC)},
+                        {"X_WD", RowMajor(frame.X_WD)},
+                        {"gravity_D", {gravity_D.x(), gravity_D.y(), gravity_D.z()}},
+                        {"target_posterior", look.step.target_posterior},
+                        {"objects", look.step.objects}});
+    };
+    const errand::RunOutcome outcome = errand::RunScenario(scenario, options);
+    looks = frames.size();
+    writer.Finish();
+    const nlohmann::json j = {{"scenario", scenario.file},
+                              {"target", scenario.target},
+                              {"planner", outcome.planner},
+                              {"seed", outcome.seed},
+                              {"found", outcome.result.found},
+                              {"frames", frames}};
+    std::ofstream out(staging / "frames.json");
+    out << j.dump(2) << "\n";
+    out.close();
+    if (!out) throw InputError("--fakenect " + flags.fakenect + ": cannot write frames.json");
+  });
+  std::printf("fakenect dump: %s (%zu frames; replay with `fakenect %s PROGRAM`)\n",
+              flags.fakenect.c_str(), looks, flags.fakenect.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Action AddRecordCommand(CLI::App* record) {
+  auto flags = std::make_shared<RecordFlags>();
+  record->add_option("scenario", flags->scenario, "Scenario file, e.g. scenarios/paper_case_study.yaml")
+      ->required();
+  record->add_option("--fakenect", flags->fakenect,
+                     "Dump directory to write (written whole or not at all)")
+      ->required();
+  record->add_option("--planner", flags->planner,
+                     "Next-best-pose planner instead of the scenario's: proposed, random, "
+                     "nearest, coverage or occlusion_blind");
+  record->add_option("--seed", flags->seed, "Seed instead of the scenario's");
+  record->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
+      ->capture_default_str();
+  record->add_option("--models", flags->models, "Object models from `cogrec train`")
+      ->capture_default_str();
+  record->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
+  record->footer(
+      "Runs the scenario as `cogrec run` does and writes every look as libfreenect's fakenect "
+      "dump: INDEX.txt, a-*.dump (accelerometer), r-*.ppm (RGB), d-*.pgm (raw 11-bit "
+      "disparity, host byte order, 2047 = none), plus kinect_registration.json (what the "
+      "Kinect driver needs on replay) and frames.json (camera poses per frame). "
+      "See docs/hardware.md.");
+  return [flags] { return RunRecord(*flags); };
+}
+
+}  // namespace cogrec::app
