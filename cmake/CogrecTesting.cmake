@@ -1,8 +1,9 @@
-# cogrec_add_test(NAME name SOURCES a.cc ... LIBS lib ... [LABELS slow real_data ...])
+# cogrec_add_test(NAME name SOURCES a.cc ... LIBS lib ... [LABELS slow real_data ...]
+#                 [PROPERTIES NAME VALUE ...])
 # Builds one GoogleTest binary and registers each of its tests with CTest. Tests run from the
 # source tree root so that worlds/ and models/ resolve; COGREC_SHARED_DIR points at ../shared.
 function(cogrec_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Tests include each other's helpers as "tests/...".
@@ -16,6 +17,7 @@ function(cogrec_add_test)
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")
   endif()
+  list(APPEND properties ${ARG_PROPERTIES})
   # Test names start with the binary's name, so `ctest -R search_` picks a folder's tests.
   gtest_discover_tests(${ARG_NAME}
     TEST_PREFIX "${ARG_NAME}."
