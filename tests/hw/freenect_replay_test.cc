@@ -92,8 +92,8 @@ class FreenectReplayTest : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kFakenect) || !fs::exists(kFakenectLibrary)) {
-      GTEST_SKIP() << "fakenect is not installed (Debian package libfreenect-bin; "
-                      "scripts/install-deps installs it)";
+      GTEST_SKIP() << "fakenect is not installed (Debian packages libfreenect-bin and "
+                      "libfreenect0.5; scripts/install-deps installs them)";
     }
     root_ = fs::temp_directory_path() / ("cogrec_fakenect_" + std::to_string(::getpid()));
     fs::remove_all(root_);
