@@ -127,7 +127,10 @@ SearchParams ReadSearchParams(const YamlReader& top) {
 
   std::string error;
   if (!params.IsValid(&error)) {
-    throw InputError((top.key_path().empty() ? top.file() : top.Where()) + ": " + error);
+    // IsValid says "field.path: rule": the field joins this mapping's key path.
+    const std::size_t colon = error.find(": ");
+    if (colon == std::string::npos) top.Fail("", error);
+    top.Fail(error.substr(0, colon), error.substr(colon + 2));
   }
   return params;
 }
