@@ -14,6 +14,9 @@ std::vector<double> DetectionProbabilities(const SearchSpace& space, const Occlu
   const RigidTransform X_CW = X_WC.inverse();
   const Eigen::Vector3d camera_W = X_WC.translation();
   const double tan_h = std::tan(0.5 * camera.fov_h_rad), tan_v = std::tan(0.5 * camera.fov_v_rad);
+  // The occlusion of a column's cells, found together the first time one of them is in view.
+  std::vector<char> hidden;
+  int hidden_column = -1;
   for (int c = 0; c < space.cell_count(); ++c) {
     const Eigen::Vector3d p_W = space.CellCenter(c);
     const Eigen::Vector3d p_C = X_CW * p_W;
@@ -23,7 +26,14 @@ std::vector<double> DetectionProbabilities(const SearchSpace& space, const Occlu
     }
     const double distance = p_C.norm();
     if (distance < camera.min_range_m || distance > camera.max_range_m) continue;
-    if (occlusion != nullptr && occlusion->IsOccluded(c, camera_W)) continue;
+    if (occlusion != nullptr) {
+      const int column = c / space.cells_per_column();
+      if (column != hidden_column) {
+        occlusion->HiddenCells(column, camera_W, &hidden);
+        hidden_column = column;
+      }
+      if (hidden[c % space.cells_per_column()]) continue;
+    }
     d[c] = detection.Rate(algorithm, distance, std::max(0.0, ViewingAngleRad(camera_W, p_W)),
                           light);
   }
@@ -46,18 +56,16 @@ UtilityEvaluator::UtilityEvaluator(const SearchSpace& space, const OcclusionMap*
                                    const std::vector<double>& tilts_rad)
     : space_(space), occlusion_(occlusion), camera_(camera), pans_(pans_rad), tilts_(tilts_rad) {
   const int nz = space.cells_per_column();
-  s0_.assign(static_cast<std::size_t>(space.column_count()) * (nz + 1), 0.0);
-  s1_.assign(s0_.size(), 0.0);
+  sums_.assign(static_cast<std::size_t>(space.column_count()) * 2 * (nz + 1), 0.0);
   column_active_.assign(space.column_count(), 0);
   for (int j = 0; j < space.column_count(); ++j) {
-    double* s0 = &s0_[j * (nz + 1)];
-    double* s1 = &s1_[j * (nz + 1)];
+    double* s = &sums_[2 * j * (nz + 1)];
     for (int k = 0; k < nz; ++k) {
       const double p = space.p(j * nz + k);
-      s0[k + 1] = s0[k] + p;
-      s1[k + 1] = s1[k] + k * p;
+      s[2 * (k + 1)] = s[2 * k] + p;
+      s[2 * (k + 1) + 1] = s[2 * k + 1] + k * p;
     }
-    column_active_[j] = s0[nz] > 0.0;
+    column_active_[j] = s[2 * nz] > 0.0;
   }
   d_distances_ = static_cast<int>(std::ceil(camera.max_range_m / d_distance_step_)) + 2;
   d_sines_ = static_cast<int>(std::ceil(1.0 / d_sine_step_)) + 1;
@@ -90,23 +98,20 @@ inline double FastFloor(double x) {
 
 }  // namespace
 
-void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
-                                std::vector<double>* utilities) const {
-  const int configurations = configuration_count();
-  utilities->assign(configurations, 0.0);
+std::vector<UtilityEvaluator::FrustumGroup> UtilityEvaluator::Frusta(
+    const ActionSpace::Cell& cell) const {
   const double tan_h = std::tan(0.5 * camera_.fov_h_rad), tan_v = std::tan(0.5 * camera_.fov_v_rad);
   const Eigen::Vector3d n_C[4] = {{1.0, 0.0, tan_h}, {-1.0, 0.0, tan_h}, {0.0, 1.0, tan_v},
                                   {0.0, -1.0, tan_v}};
-  const int nz = space_.cells_per_column();
   const double h = space_.cell_size_m();
   // Each configuration's side planes as bounds on the cell index k of a column: the plane
   // n . (q - apex) >= 0 with q = (x, y, base + (k + 0.5) h). Configurations whose frustum misses
-  // Ω's bounds are dropped.
+  // Ω's bounds are dropped. Groups are indexed by their count of lower bounds.
   const BasePose2d base{cell.xy_W.x(), cell.xy_W.y(), cell.heading_rad};
   const Eigen::Vector3d lo = space_.min_W(), hi = space_.max_W();
-  std::vector<PlaneBound> lower, upper;
-  std::vector<int> lower_count, upper_count, kept;
-  for (int q = 0; q < configurations; ++q) {
+  std::vector<FrustumGroup> groups(5);
+  for (int l = 0; l <= 4; ++l) groups[l].lower_planes = l;
+  for (int q = 0; q < configuration_count(); ++q) {
     const RigidTransform X_WC = CameraPoseInWorld(camera_, base, pan_rad(q), tilt_rad(q));
     const Eigen::Vector3d apex = X_WC.translation();
     bool possible = true;
@@ -123,7 +128,7 @@ void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
       possible = any_inside;
     }
     if (!possible) continue;
-    kept.push_back(q);
+    double lower[4][3], upper[4][3];
     int nl = 0, nu = 0;
     for (int i = 0; i < 4; ++i) {
       const Eigen::Vector3d& n = normals[i];
@@ -132,31 +137,45 @@ void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
       const double c = -n.x() * apex.x() - n.y() * apex.y() + n.z() * (0.5 * h - apex.z());
       if (std::abs(b) < 1e-12) {
         // A vertical plane holds for all k or none: a lower bound of -/+ "infinity".
-        lower.push_back({-n.x() * 1e12, -n.y() * 1e12, -c * 1e12});
+        lower[nl][0] = -n.x() * 1e12, lower[nl][1] = -n.y() * 1e12, lower[nl][2] = -c * 1e12;
         ++nl;
         continue;
       }
-      // The column's base adds -base / h to every bound (base_shift below).
-      const PlaneBound bound{-n.x() / b, -n.y() / b, -c / b};
-      if (b > 0.0) {
-        lower.push_back(bound);
-        ++nl;
-      } else {
-        upper.push_back(bound);
-        ++nu;
-      }
+      // The column's base adds -base / h to every bound (base_shift in Evaluate).
+      double* bound = b > 0.0 ? lower[nl++] : upper[nu++];
+      bound[0] = -n.x() / b, bound[1] = -n.y() / b, bound[2] = -c / b;
     }
-    lower_count.push_back(nl);
-    upper_count.push_back(nu);
+    FrustumGroup& group = groups[nl];
+    group.configuration.push_back(q);
+    for (int i = 0; i < 4; ++i) {
+      const double* bound = i < nl ? lower[i] : upper[i - nl];
+      group.gx[i].push_back(bound[0]);
+      group.gy[i].push_back(bound[1]);
+      group.g0[i].push_back(bound[2]);
+    }
   }
-  if (kept.empty()) return;
+  std::erase_if(groups, [](const FrustumGroup& g) { return g.configuration.empty(); });
+  return groups;
+}
 
+void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
+                                std::vector<double>* utilities) const {
+  utilities->assign(configuration_count(), 0.0);
+  const std::vector<FrustumGroup> groups = Frusta(cell);
+  if (groups.empty()) return;
+  std::size_t largest = 0;
+  for (const FrustumGroup& g : groups) largest = std::max(largest, g.configuration.size());
+  // Per configuration of a group: its interval of k in the current column.
+  std::vector<double> lo_k(largest), hi_k(largest);
+
+  const int nz = space_.cells_per_column();
+  const double h = space_.cell_size_m();
   const Eigen::Vector3d& c = cell.camera_W;
   const double r_min2 = camera_.min_range_m * camera_.min_range_m;
   const double r_max2 = camera_.max_range_m * camera_.max_range_m;
   const double inv_h = 1.0 / h;
   const auto& columns = space_.columns();
-  const int frusta = static_cast<int>(kept.size());
+  double* u = utilities->data();
   for (int j = 0; j < space_.column_count(); ++j) {
     if (!column_active_[j]) continue;
     const SearchSpace::Column& col = columns[j];
@@ -184,25 +203,39 @@ void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
     const double d_bottom = Lookup(db_dist, -zb / db_dist);
     const double d_top = Lookup(dt_dist, -zt / dt_dist);
     const double slope = nz > 1 ? (d_top - d_bottom) / (nz - 1) : 0.0;
-    const double* s0 = &s0_[j * (nz + 1)];
-    const double* s1 = &s1_[j * (nz + 1)];
+    const double* s = &sums_[2 * j * (nz + 1)];
     const double base_shift = -col.base_z_m * inv_h;
     const double x = col.xy_W.x(), y = col.xy_W.y();
-    const PlaneBound* lp = lower.data();
-    const PlaneBound* up = upper.data();
-    for (int f = 0; f < frusta; ++f) {
-      double lo_k = k_lo, hi_k = k_hi;
-      for (int i = 0; i < lower_count[f]; ++i, ++lp) {
-        lo_k = std::max(lo_k, lp->gx * x + lp->gy * y + lp->g0 + base_shift);
+    auto interval_sum = [&](int ka, int kb) {
+      return d_bottom * (s[2 * kb] - s[2 * ka]) + slope * (s[2 * kb + 1] - s[2 * ka + 1]);
+    };
+    // Most configurations see the whole interval the range and occlusion leave: its sum once.
+    const int whole_ka = static_cast<int>(FastCeil(k_lo));
+    const int whole_kb = static_cast<int>(FastFloor(k_hi)) + 1;
+    const double whole = whole_ka < whole_kb ? interval_sum(whole_ka, whole_kb) : 0.0;
+    for (const FrustumGroup& group : groups) {
+      const int n = static_cast<int>(group.configuration.size());
+      double* lo = lo_k.data();
+      double* hi = hi_k.data();
+      for (int f = 0; f < n; ++f) lo[f] = k_lo, hi[f] = k_hi;
+      // One plane for all the group's configurations at a time (the loops vectorise).
+      for (int i = 0; i < 4; ++i) {
+        const double* gx = group.gx[i].data();
+        const double* gy = group.gy[i].data();
+        const double* g0 = group.g0[i].data();
+        if (i < group.lower_planes) {
+          for (int f = 0; f < n; ++f) lo[f] = std::max(lo[f], gx[f] * x + gy[f] * y + g0[f] + base_shift);
+        } else {
+          for (int f = 0; f < n; ++f) hi[f] = std::min(hi[f], gx[f] * x + gy[f] * y + g0[f] + base_shift);
+        }
       }
-      for (int i = 0; i < upper_count[f]; ++i, ++up) {
-        hi_k = std::min(hi_k, up->gx * x + up->gy * y + up->g0 + base_shift);
+      for (int f = 0; f < n; ++f) {
+        if (lo[f] > hi[f]) continue;
+        const double ka_real = FastCeil(lo[f]), kb_real = FastFloor(hi[f]);
+        if (ka_real > kb_real) continue;
+        const int ka = static_cast<int>(ka_real), kb = static_cast<int>(kb_real) + 1;
+        u[group.configuration[f]] += ka == whole_ka && kb == whole_kb ? whole : interval_sum(ka, kb);
       }
-      if (lo_k > hi_k) continue;
-      const double ka_real = FastCeil(lo_k), kb_real = FastFloor(hi_k);
-      if (ka_real > kb_real) continue;
-      const int ka = static_cast<int>(ka_real), kb = static_cast<int>(kb_real) + 1;
-      (*utilities)[kept[f]] += d_bottom * (s0[kb] - s0[ka]) + slope * (s1[kb] - s1[ka]);
     }
   }
 }

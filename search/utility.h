@@ -48,18 +48,27 @@ class UtilityEvaluator {
   void Evaluate(const ActionSpace::Cell& cell, std::vector<double>* utilities) const;
 
  private:
-  // A side plane as a bound on the cell index k of a column at (x, y): k >= or <= gx x + gy y + g0.
-  struct PlaneBound {
-    double gx = 0.0, gy = 0.0, g0 = 0.0;
+  // The side planes of the kept configurations (those whose frustum meets Ω's bounds) that share
+  // one split into lower and upper bounds on k, as arrays over the configurations so that the
+  // compiler evaluates one plane for several configurations at once. A plane
+  // n . (q - apex) >= 0 bounds the cell index k of a column at (x, y) by
+  // k >= or <= gx x + gy y + g0 (the column's base shift added).
+  struct FrustumGroup {
+    int lower_planes = 0;            // planes [0, lower_planes) are lower bounds, the rest upper
+    std::vector<int> configuration;  // the configurations of the group
+    std::vector<double> gx[4], gy[4], g0[4];  // [plane][index in the group]
   };
+  std::vector<FrustumGroup> Frusta(const ActionSpace::Cell& cell) const;
   double Lookup(double distance_m, double sin_angle) const;
 
   const SearchSpace& space_;
   const OcclusionMap* occlusion_;
   const CameraModel& camera_;
   std::vector<double> pans_, tilts_;
-  // Per column: prefix sums of p and of k * p over the column's cells (cells_per_column + 1 each).
-  std::vector<double> s0_, s1_;
+  // Per column: prefix sums of p and of k * p over the column's cells, interleaved
+  // (s0[0], s1[0], s0[1], s1[1], ...; cells_per_column + 1 pairs each) so that an interval's two
+  // sums come from one cache line.
+  std::vector<double> sums_;
   std::vector<char> column_active_;
   // d over distance and sine of the viewing angle, nearest lookup.
   std::vector<float> d_table_;
