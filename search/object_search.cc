@@ -54,7 +54,9 @@ ObjectSearch::ObjectSearch(SearchWorld world, TargetPrior target, CameraModel ca
 void ObjectSearch::RebuildOcclusion() {
   std::vector<Box3d> occluders = registry_.Boxes();
   for (const TableLayout& table : world_.tables) occluders.push_back(table.AsBox());
-  occlusion_ = std::make_unique<OcclusionMap>(space_, std::move(occluders), params_.occlusion);
+  // The boxes that stayed in the registry and the tables keep their ranges from the last map.
+  occlusion_ = std::make_unique<OcclusionMap>(space_, std::move(occluders), params_.occlusion,
+                                              occlusion_.get());
 }
 
 void ObjectSearch::RebuildActions() {

@@ -32,6 +32,15 @@ inline double ClearAt(double top, double camera_z, double r, double rho) {
   return (top * r - camera_z * rho) / (r - rho);
 }
 
+// Whether the line of sight from a cell at height z, at horizontal distance r from the camera,
+// passes between a box's bottom and top where it enters and leaves the box's footprint.
+inline bool SightMeetsBox(double bottom_z, double top_z, double z, double camera_z, double enter,
+                          double exit, double r) {
+  const double h_in = z + (camera_z - z) * enter / r;
+  const double h_out = z + (camera_z - z) * exit / r;
+  return std::min(h_in, h_out) <= top_z && std::max(h_in, h_out) >= bottom_z;
+}
+
 // RayFootprintInterval with the box's axes (ax, ay) already known.
 bool RayFootprintInterval(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                           const Eigen::Vector2d& ax, const Eigen::Vector2d& ay, const Box3d& box,
@@ -50,64 +59,109 @@ bool RayFootprintInterval(const Eigen::Vector2d& origin, const Eigen::Vector2d& 
 }  // namespace
 
 OcclusionMap::OcclusionMap(const SearchSpace& space, std::vector<Box3d> occluders,
-                           const OcclusionParams& params)
+                           const OcclusionParams& params, const OcclusionMap* reuse)
     : space_(&space), occluders_(std::move(occluders)), sectors_(params.azimuth_sectors) {
   if (sectors_ < 1) throw InputError("occlusion.azimuth_sectors: must be at least 1");
   column_begin_.reserve(space.column_count() + 1);
+  entries_.reserve(static_cast<std::size_t>(space.column_count()) * occluders_.size());
+  samples_.reserve(entries_.capacity() * 2 * (sectors_ + 1));
   std::vector<Eigen::Vector2d> axis_x, axis_y;
   for (const Box3d& box : occluders_) {
     axis_x.emplace_back(std::cos(box.yaw_rad), std::sin(box.yaw_rad));
     axis_y.emplace_back(-std::sin(box.yaw_rad), std::cos(box.yaw_rad));
   }
-  for (const SearchSpace::Column& column : space.columns()) {
+  // The earlier map's index of each box, or -1: after a look most registered boxes and every
+  // table are the same, and their ranges (most of the map's cost) need not be computed again.
+  std::vector<int> reused(occluders_.size(), -1);
+  if (reuse != nullptr && SameColumns(*reuse)) {
+    auto same = [](const Box3d& a, const Box3d& b) {
+      return a.center_W == b.center_W && a.size_m == b.size_m && a.yaw_rad == b.yaw_rad;
+    };
+    for (std::size_t b = 0; b < occluders_.size(); ++b) {
+      for (std::size_t old = 0; old < reuse->occluders_.size(); ++old) {
+        if (same(occluders_[b], reuse->occluders_[old])) reused[b] = static_cast<int>(old);
+      }
+    }
+  }
+  const int stride = 2 * (sectors_ + 1);
+  for (int j = 0; j < space.column_count(); ++j) {
     column_begin_.push_back(static_cast<int>(entries_.size()));
     for (int b = 0; b < static_cast<int>(occluders_.size()); ++b) {
-      const Box3d& box = occluders_[b];
-      // A box under or around the column cannot hide cells above it from a camera above them.
-      const Eigen::Vector2d& ax = axis_x[b];
-      const Eigen::Vector2d& ay = axis_y[b];
-      const Eigen::Vector2d to_center = box.center_W.head<2>() - column.xy_W;
-      if (std::abs(ax.dot(to_center)) <= 0.5 * box.size_m.x() &&
-          std::abs(ay.dot(to_center)) <= 0.5 * box.size_m.y()) {
+      if (reused[b] < 0) {
+        AddEntry(space.columns()[j], b, axis_x[b], axis_y[b]);
         continue;
       }
-      // Silhouette corners as seen from the column: the extreme azimuths about the box centre.
-      const Eigen::Vector2d mid = to_center.normalized();
-      double lo = 0.0, hi = 0.0;
-      Eigen::Vector2d d_lo = mid, d_hi = mid;
-      for (int i = 0; i < 4; ++i) {
-        const Eigen::Vector2d corner = to_center + 0.5 * box.size_m.x() * ((i & 1) ? ax : -ax) +
-                                       0.5 * box.size_m.y() * ((i & 2) ? ay : -ay);
-        const double angle = std::atan2(mid.x() * corner.y() - mid.y() * corner.x(),
-                                        mid.dot(corner));
-        if (angle < lo) lo = angle, d_lo = corner.normalized();
-        if (angle > hi) hi = angle, d_hi = corner.normalized();
+      for (int i = reuse->column_begin_[j]; i < reuse->column_begin_[j + 1]; ++i) {
+        if (reuse->entries_[i].box != reused[b]) continue;
+        Entry e = reuse->entries_[i];
+        e.box = b;
+        e.samples = static_cast<int>(samples_.size());
+        const auto first = reuse->samples_.begin() + reuse->entries_[i].samples;
+        samples_.insert(samples_.end(), first, first + stride);
+        entries_.push_back(e);
       }
-      Entry e;
-      e.box = b;
-      e.d0_x = static_cast<float>(d_lo.x());
-      e.d0_y = static_cast<float>(d_lo.y());
-      e.span = static_cast<float>(
-          PseudoAngle(d_lo.dot(d_hi), d_lo.x() * d_hi.y() - d_lo.y() * d_hi.x()));
-      e.bottom_z = static_cast<float>(box.BottomZ());
-      e.top_z = static_cast<float>(box.TopZ() + kMarginM);
-      e.samples = static_cast<int>(samples_.size());
-      for (int k = 0; k <= sectors_; ++k) {
-        const Eigen::Vector2d local = FromPseudoAngle(e.span * k / sectors_);
-        const Eigen::Vector2d dir(d_lo.x() * local.x() - d_lo.y() * local.y(),
-                                  d_lo.y() * local.x() + d_lo.x() * local.y());
-        double enter = 0.0, exit = 0.0;
-        if (!RayFootprintInterval(column.xy_W, dir, ax, ay, box, &enter, &exit)) {
-          // Grazing a corner at the range's edge: an empty interval at the corner's distance.
-          enter = exit = to_center.norm();
-        }
-        samples_.push_back(static_cast<float>(enter));
-        samples_.push_back(static_cast<float>(exit));
-      }
-      entries_.push_back(e);
     }
   }
   column_begin_.push_back(static_cast<int>(entries_.size()));
+}
+
+bool OcclusionMap::SameColumns(const OcclusionMap& other) const {
+  if (other.sectors_ != sectors_ || other.space_ == nullptr ||
+      other.space_->column_count() != space_->column_count() ||
+      other.space_->cell_size_m() != space_->cell_size_m() ||
+      other.space_->cells_per_column() != space_->cells_per_column()) {
+    return false;
+  }
+  for (int j = 0; j < space_->column_count(); ++j) {
+    const SearchSpace::Column &a = space_->columns()[j], &b = other.space_->columns()[j];
+    if (a.xy_W != b.xy_W || a.base_z_m != b.base_z_m) return false;
+  }
+  return true;
+}
+
+void OcclusionMap::AddEntry(const SearchSpace::Column& column, int b, const Eigen::Vector2d& ax,
+                            const Eigen::Vector2d& ay) {
+  const Box3d& box = occluders_[b];
+  // A box under or around the column cannot hide cells above it from a camera above them.
+  const Eigen::Vector2d to_center = box.center_W.head<2>() - column.xy_W;
+  if (std::abs(ax.dot(to_center)) <= 0.5 * box.size_m.x() &&
+      std::abs(ay.dot(to_center)) <= 0.5 * box.size_m.y()) {
+    return;
+  }
+  // Silhouette corners as seen from the column: the extreme azimuths about the box centre.
+  const Eigen::Vector2d mid = to_center.normalized();
+  double lo = 0.0, hi = 0.0;
+  Eigen::Vector2d d_lo = mid, d_hi = mid;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d corner = to_center + 0.5 * box.size_m.x() * ((i & 1) ? ax : -ax) +
+                                   0.5 * box.size_m.y() * ((i & 2) ? ay : -ay);
+    const double angle = std::atan2(mid.x() * corner.y() - mid.y() * corner.x(),
+                                    mid.dot(corner));
+    if (angle < lo) lo = angle, d_lo = corner.normalized();
+    if (angle > hi) hi = angle, d_hi = corner.normalized();
+  }
+  Entry e;
+  e.box = b;
+  e.d0_x = static_cast<float>(d_lo.x());
+  e.d0_y = static_cast<float>(d_lo.y());
+  e.span = static_cast<float>(
+      PseudoAngle(d_lo.dot(d_hi), d_lo.x() * d_hi.y() - d_lo.y() * d_hi.x()));
+  e.bottom_z = static_cast<float>(box.BottomZ());
+  e.top_z = static_cast<float>(box.TopZ() + kMarginM);
+  e.samples = static_cast<int>(samples_.size());
+  for (int k = 0; k <= sectors_; ++k) {
+    const Eigen::Vector2d local = FromPseudoAngle(e.span * k / sectors_);
+    const Eigen::Vector2d dir(d_lo.x() * local.x() - d_lo.y() * local.y(),
+                              d_lo.y() * local.x() + d_lo.x() * local.y());
+    double enter = 0.0, exit = 0.0;
+    if (!RayFootprintInterval(column.xy_W, dir, ax, ay, box, &enter, &exit)) {
+      // Grazing a corner at the range's edge: an empty interval at the corner's distance.
+      enter = exit = to_center.norm();
+    }
+    samples_.push_back(static_cast<float>(enter));
+    samples_.push_back(static_cast<float>(exit));
+  }
+  entries_.push_back(e);
 }
 
 bool OcclusionMap::Interval(const Entry& e, double vx, double vy, double* enter_m,
@@ -135,13 +189,31 @@ bool OcclusionMap::IsOccluded(int cell, const Eigen::Vector3d& camera_W) const {
     const Entry& e = entries_[i];
     double enter = 0.0, exit = 0.0;
     if (!Interval(e, vx, vy, &enter, &exit) || r <= enter) continue;
-    exit = std::min(exit, r);
-    // Heights of the line of sight where it enters and leaves the footprint.
-    const double h_in = p.z() + (camera_W.z() - p.z()) * enter / r;
-    const double h_out = p.z() + (camera_W.z() - p.z()) * exit / r;
-    if (std::min(h_in, h_out) <= e.top_z && std::max(h_in, h_out) >= e.bottom_z) return true;
+    if (SightMeetsBox(e.bottom_z, e.top_z, p.z(), camera_W.z(), enter, std::min(exit, r), r)) {
+      return true;
+    }
   }
   return false;
+}
+
+void OcclusionMap::HiddenCells(int column, const Eigen::Vector3d& camera_W,
+                               std::vector<char>* hidden) const {
+  const int nz = space_->cells_per_column();
+  hidden->assign(nz, 0);
+  // IsOccluded's arithmetic, cell by cell within each box: the cells share x, y and r.
+  const Eigen::Vector3d p0 = space_->CellCenter(column * nz);
+  const double vx = camera_W.x() - p0.x(), vy = camera_W.y() - p0.y();
+  const double r = std::sqrt(vx * vx + vy * vy);
+  for (int i = column_begin_[column]; i < column_begin_[column + 1]; ++i) {
+    const Entry& e = entries_[i];
+    double enter = 0.0, exit = 0.0;
+    if (!Interval(e, vx, vy, &enter, &exit) || r <= enter) continue;
+    exit = std::min(exit, r);
+    for (int k = 0; k < nz; ++k) {
+      const double z = space_->CellCenter(column * nz + k).z();
+      if (SightMeetsBox(e.bottom_z, e.top_z, z, camera_W.z(), enter, exit, r)) (*hidden)[k] = 1;
+    }
+  }
 }
 
 double OcclusionMap::ClearHeight(int column, const Eigen::Vector3d& camera_W) const {

@@ -28,14 +28,21 @@ struct OcclusionParams {
 class OcclusionMap {
  public:
   OcclusionMap() = default;
-  // Throws InputError when params.azimuth_sectors < 1.
+  // Throws InputError when params.azimuth_sectors < 1. `reuse`, when given, is an earlier map:
+  // the ranges of each box equal to one of its boxes (same centre, size and yaw, bit for bit) are
+  // copied from it instead of computed again, when it was built on the same columns with the same
+  // sectors (its space must still exist). Either way the map is the one computed from scratch.
   OcclusionMap(const SearchSpace& space, std::vector<Box3d> occluders,
-               const OcclusionParams& params = {});
+               const OcclusionParams& params = {}, const OcclusionMap* reuse = nullptr);
 
   const std::vector<Box3d>& occluders() const { return occluders_; }
 
   // Whether `cell` of the space is hidden from a camera at camera_W by any box.
   bool IsOccluded(int cell, const Eigen::Vector3d& camera_W) const;
+
+  // IsOccluded for every cell of `column` at once, into hidden (resized to cells_per_column):
+  // the boxes' azimuth ranges are looked up once for the column instead of once per cell.
+  void HiddenCells(int column, const Eigen::Vector3d& camera_W, std::vector<char>* hidden) const;
 
   // The lowest cell-centre height [m] of `column` that a camera at camera_W sees past every box;
   // cells of the column below it are hidden. -infinity when nothing hides the column. Assumes
@@ -53,6 +60,11 @@ class OcclusionMap {
   // Finds the entry's entry/exit distances towards `v` (column to camera, horizontal); false when
   // the direction is outside the box's azimuth range.
   bool Interval(const Entry& e, double vx, double vy, double* enter_m, double* exit_m) const;
+  // Appends the entry of box `b` for `column` (or nothing when the box stands around the column).
+  void AddEntry(const SearchSpace::Column& column, int b, const Eigen::Vector2d& ax,
+                const Eigen::Vector2d& ay);
+  // Whether `other` holds ranges for the same columns and sectors, so that they can be copied.
+  bool SameColumns(const OcclusionMap& other) const;
 
   const SearchSpace* space_ = nullptr;
   std::vector<Box3d> occluders_;

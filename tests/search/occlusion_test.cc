@@ -81,6 +81,38 @@ TEST(SearchOcclusionMapTest, OneSectorIsThePapersCoarseRangeAndAgreesLess) {
   EXPECT_GE(agreement, 0.85);
 }
 
+// ObjectSearch builds each map from the last one, copying the ranges of the boxes that stayed. A
+// map built so must be the map built from scratch when boxes moved, went, came or changed order;
+// it would not be if the copied ranges were matched to boxes by position or kept for a box that
+// moved by a hair.
+TEST(SearchOcclusionMapTest, AMapReusingAnEarlierOneEqualsOneBuiltFromScratch) {
+  const SearchSpace space = PaperSpace();
+  std::mt19937 rng(5);
+  const std::vector<Box3d> before = RandomBoxes(rng, 8);
+  std::vector<Box3d> after = {before[5], before[0], before[3], before[7], RandomBoxes(rng, 1)[0]};
+  after[2].center_W.x() += 1e-9;  // moved
+  after[3].yaw_rad += 0.3;        // turned
+  const OcclusionMap earlier(space, before);
+  const OcclusionMap reused(space, after, {}, &earlier);
+  const OcclusionMap fresh(space, after);
+  const int nz = space.cells_per_column();
+  std::vector<char> hidden;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Vector3d camera(Uniform(rng, 0.25, 1.95), Uniform(rng, 0.25, 3.35),
+                                 Uniform(rng, 0.9, 1.4));
+    for (int column = 0; column < space.column_count(); column += 7) {
+      ASSERT_EQ(reused.ClearHeight(column, camera), fresh.ClearHeight(column, camera));
+      reused.HiddenCells(column, camera, &hidden);
+      for (int k = 0; k < nz; ++k) {
+        const int cell = column * nz + k;
+        ASSERT_EQ(reused.IsOccluded(cell, camera), fresh.IsOccluded(cell, camera));
+        // All cells of a column at once, as DetectionProbabilities asks.
+        ASSERT_EQ(hidden[k] != 0, fresh.IsOccluded(cell, camera)) << "column " << column;
+      }
+    }
+  }
+}
+
 TEST(SearchOcclusionMapTest, ClearHeightMatchesThePerCellTest) {
   const SearchSpace space = PaperSpace();
   std::mt19937 rng(3);
