@@ -13,12 +13,16 @@
 
 #include "app/commands.h"
 #include "app/json_file.h"
+#include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "frame_io/preview.h"
 #include "recognition/cloud_io.h"
 #include "recognition/front_end.h"
 #include "recognition/mosd.h"
 #include "recognition/segmentation_score.h"
+#include "sim/test_bench.h"
 #include "sim/world_config.h"
+#include "sim/world_writer.h"
 #include "training/clutter_views.h"
 
 namespace cogrec::app {
@@ -36,6 +40,7 @@ struct EvaluateSegmentationFlags {
   bool per_scene = false;
   std::vector<std::string> set;
   std::string json;
+  std::string pictures;
 };
 
 // The front-end parameters --set may change, by the name it takes them under.
@@ -86,6 +91,25 @@ struct SceneResult {
   double ms = 0.0;
 };
 
+// DIR/NAME.png: the segments over the frame's colours beside the ground truth, one colour an
+// object, with the scene's score as the caption.
+void WriteScenePicture(const fs::path& dir, const SceneResult& scene,
+                       const std::vector<std::uint8_t>& rgb, int width, int height,
+                       const std::vector<int>& truth,
+                       const std::vector<std::vector<int>>& segments) {
+  cv::Mat left = SegmentsOverRgb(rgb, width, height, segments);
+  cv::Mat right = IdFalseColour(truth, width, height);
+  const recognition::SegmentationScore& s = scene.score;
+  CaptionImage(&left, scene.name + " (" + scene.category + "): " + std::to_string(s.segments) +
+                          " segments, " + std::to_string(s.extra) + " extra");
+  CaptionImage(&right, "truth: " + std::to_string(s.objects) + " objects, " +
+                           std::to_string(s.found) + " found, " + std::to_string(s.glued) +
+                           " glued");
+  cv::Mat picture;
+  cv::hconcat(left, right, picture);
+  WriteImage((dir / (scene.name + ".png")).string(), picture);
+}
+
 // The PCD files a --mosd argument names: the file itself, or every *.pcd under the folder,
 // sorted by name.
 std::vector<fs::path> PcdFiles(const std::string& argument) {
@@ -101,8 +125,10 @@ std::vector<fs::path> PcdFiles(const std::string& argument) {
   return files;
 }
 
+// Scores one labelled mOSD capture; with `pictures`, also writes its picture there.
 SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndParams& front_params,
-                           const recognition::SegmentationScoreParams& params) {
+                           const recognition::SegmentationScoreParams& params,
+                           const fs::path& pictures) {
   const recognition::OrganizedCloud cloud = recognition::LoadOrganizedPcd(file.string());
   const std::vector<int> truth =
       recognition::MosdObjectOfPixel(recognition::LoadPcdUintField(file.string(), "label"));
@@ -121,25 +147,50 @@ SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndPara
   result.name = file.stem().string();
   result.category = recognition::MosdCategory(result.name);
   result.score = recognition::ScoreSegmentation(truth, segments, params);
+  if (!pictures.empty()) {
+    WriteScenePicture(pictures, result, cloud.rgb, cloud.width, cloud.height, truth, segments);
+  }
   return result;
 }
 
-// Rendered cluttered tables, one world a view; their category is the arrangement.
+// Rendered cluttered tables, one world a view; their category is the arrangement. With
+// `pictures`, also writes each view's picture there and its world as VIEW.world.yaml, whose first
+// lines give the `cogrec render` command that renders the view again.
 std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& flags,
-                                            const recognition::FrontEndParams& front_params) {
+                                            const recognition::FrontEndParams& front_params,
+                                            const fs::path& pictures) {
   training::ClutterViewParams params;
   params.views = flags.rendered;
   params.seed = flags.seed;
   params.context = sim::ParseGlContextKind(flags.context, "--context");
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<training::ClutterView> views =
-      training::EvaluateClutterSegmentation(sim::LoadWorldConfig(flags.world), params, front_params);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                        .count();
+  training::ClutterViewSink sink;
+  if (!pictures.empty()) {
+    sink = [&](const training::ClutterScene& scene, const training::ClutterView& view,
+               const sim::SimFrame& frame, const std::vector<int>& truth,
+               const std::vector<std::vector<int>>& segments) {
+      const std::string name = "view" + std::to_string(view.index);
+      char render[256];
+      std::snprintf(render, sizeof(render),
+                    "cogrec render %s.world.yaml --robot %.4f,%.4f,%.3f --pan %.3f --tilt %.3f "
+                    "--out %s",
+                    name.c_str(), view.base.x_m, view.base.y_m, view.base.yaw_rad * 180.0 / M_PI,
+                    view.pan_rad * 180.0 / M_PI, view.tilt_rad * 180.0 / M_PI, name.c_str());
+      sim::WriteWorldFile(scene.world, (pictures / (name + ".world.yaml")).string(),
+                          "cogrec evaluate-segmentation --rendered, seed " +
+                              std::to_string(flags.seed) + ", " + name + " (" +
+                              training::ToString(view.arrangement) + ")\nrender it again: " +
+                              render);
+      const CameraIntrinsics& K = frame.frame.rgb_intrinsics;
+      WriteScenePicture(pictures, {name, training::ToString(view.arrangement), view.score, 0.0},
+                        frame.frame.rgb, K.width, K.height, truth, segments);
+    };
+  }
+  const std::vector<training::ClutterView> views = training::EvaluateClutterSegmentation(
+      sim::LoadWorldConfig(flags.world), params, front_params, sink);
   std::vector<SceneResult> results;
   for (const training::ClutterView& view : views) {
     results.push_back({"view" + std::to_string(view.index), training::ToString(view.arrangement),
-                       view.score, ms / views.size()});
+                       view.score, view.front_end_ms});
   }
   return results;
 }
@@ -172,9 +223,21 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     for (const fs::path& file : PcdFiles(argument)) files.push_back(file);
   }
   std::vector<SceneResult> scenes;
-  for (const fs::path& file : files) scenes.push_back(ScoreMosdScene(file, front_params, params));
-  if (flags.rendered > 0) {
-    for (SceneResult& view : ScoreRenderedViews(flags, front_params)) scenes.push_back(view);
+  const auto score_all = [&](const fs::path& pictures) {
+    for (const fs::path& file : files) {
+      scenes.push_back(ScoreMosdScene(file, front_params, params, pictures));
+    }
+    if (flags.rendered > 0) {
+      for (SceneResult& view : ScoreRenderedViews(flags, front_params, pictures)) {
+        scenes.push_back(view);
+      }
+    }
+  };
+  if (flags.pictures.empty()) {
+    score_all({});
+  } else {
+    // The folder of pictures is written whole or not at all.
+    WriteAtomically(flags.pictures, OutputKind::kDirectory, score_all);
   }
 
   std::map<std::string, std::pair<int, recognition::SegmentationScore>> by_category;
@@ -196,8 +259,8 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   std::printf("category           scenes objects found recall precision extra/scene glued\n");
   for (const auto& [category, entry] : by_category) PrintRow(category, entry.first, entry.second);
   PrintRow("all", static_cast<int>(scenes.size()), total);
-  std::printf("%.1f ms a scene; IoU >= %g\n", ms / std::max<std::size_t>(1, scenes.size()),
-              flags.min_iou);
+  std::printf("%.1f ms a scene (contexts, octree, segmentation); IoU >= %g\n",
+              ms / std::max<std::size_t>(1, scenes.size()), flags.min_iou);
 
   if (!flags.json.empty()) {
     nlohmann::json root = {{"min_iou", flags.min_iou}, {"total", ScoreJson(total)}};
@@ -245,6 +308,10 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
   command->add_flag("--per-scene", flags->per_scene, "Also print one line a scene");
   command->add_option("--json", flags->json,
                       "Also write the scores per scene and category to this JSON file");
+  command->add_option("--pictures", flags->pictures,
+                      "Also write a picture a scene to this folder (segments over the colours "
+                      "beside the ground truth) and, for rendered views, the world file with the "
+                      "`cogrec render` command that renders the view again");
   command->footer(
       "Runs the recognition front end (contexts, octree, segmentation) on each scene and scores "
       "its segments against the ground truth: recall (objects covered by one segment at "

@@ -19,6 +19,49 @@ void CaptionImage(cv::Mat* image, const std::string& text) {
               cv::LINE_AA);
 }
 
+cv::Mat IdFalseColour(const std::vector<int>& id_of_pixel, int width, int height) {
+  cv::Mat colour(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int i = 0; i < width * height; ++i) {
+    const int id = id_of_pixel[i];
+    if (id == 0) continue;
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((id * 47) % 180, 200, 255));
+    cv::Mat out;
+    cv::cvtColor(hsv, out, cv::COLOR_HSV2BGR);
+    colour.at<cv::Vec3b>(i / width, i % width) = out.at<cv::Vec3b>(0, 0);
+  }
+  return colour;
+}
+
+cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
+                        const std::vector<std::vector<int>>& segments) {
+  cv::Mat bgr;
+  cv::cvtColor(cv::Mat(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())), bgr,
+               cv::COLOR_RGB2BGR);
+  std::vector<int> segment_of_pixel(static_cast<std::size_t>(width) * height, 0);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    for (const int i : segments[k]) segment_of_pixel[i] = static_cast<int>(k) + 1;
+  }
+  const cv::Mat colour = IdFalseColour(segment_of_pixel, width, height);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const int k = segment_of_pixel[v * width + u];
+      if (k == 0) continue;
+      const auto differs = [&](int uu, int vv) {
+        return uu < 0 || vv < 0 || uu >= width || vv >= height ||
+               segment_of_pixel[vv * width + uu] != k;
+      };
+      const bool edge = differs(u - 1, v) || differs(u + 1, v) || differs(u, v - 1) ||
+                        differs(u, v + 1);
+      cv::Vec3b& p = bgr.at<cv::Vec3b>(v, u);
+      const cv::Vec3b c = colour.at<cv::Vec3b>(v, u);
+      for (int ch = 0; ch < 3; ++ch) {
+        p[ch] = edge ? c[ch] : static_cast<std::uint8_t>((p[ch] + c[ch]) / 2);
+      }
+    }
+  }
+  return bgr;
+}
+
 cv::Mat DepthFalseColour(const RgbdFrame& frame) {
   const int W = frame.rgb_intrinsics.width;
   const int H = frame.rgb_intrinsics.height;
@@ -51,15 +94,7 @@ void WriteFramePreview(const std::string& png_path, const RgbdFrame& frame,
 
   std::vector<cv::Mat> panels = {bgr, depth_colour};
   if (!labels.empty()) {
-    cv::Mat label_colour(H, W, CV_8UC3, cv::Scalar(0, 0, 0));
-    for (int i = 0; i < W * H; ++i) {
-      if (labels[i] == 0) continue;
-      // Well-spread hues per id.
-      cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((labels[i] * 47) % 180, 200, 255));
-      cv::Mat out;
-      cv::cvtColor(hsv, out, cv::COLOR_HSV2BGR);
-      label_colour.at<cv::Vec3b>(i / W, i % W) = out.at<cv::Vec3b>(0, 0);
-    }
+    cv::Mat label_colour = IdFalseColour(std::vector<int>(labels.begin(), labels.end()), W, H);
     CaptionImage(&label_colour, "instance labels");
     panels.push_back(label_colour);
   }

@@ -16,6 +16,14 @@ namespace cogrec {
 // there is no reading; BGR, on the RGB grid.
 cv::Mat DepthFalseColour(const RgbdFrame& frame);
 
+// Per pixel (row-major, width x height) an id in its own colour, well-spread hues; black for 0.
+cv::Mat IdFalseColour(const std::vector<int>& id_of_pixel, int width, int height);
+
+// The RGB image (3 bytes a pixel, width x height) with each segment (pixel indices) tinted in
+// the colour IdFalseColour gives its number (1, 2, ...) and outlined; BGR.
+cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
+                        const std::vector<std::vector<int>>& segments);
+
 // Writes an image file (format from the extension). Throws InputError "path: cannot write image".
 void WriteImage(const std::string& path, const cv::Mat& image);
 

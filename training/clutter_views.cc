@@ -1,6 +1,7 @@
 #include "training/clutter_views.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -186,7 +187,8 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
 
 std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& base,
                                                      const ClutterViewParams& params,
-                                                     const recognition::FrontEndParams& front_end) {
+                                                     const recognition::FrontEndParams& front_end,
+                                                     const ClutterViewSink& sink) {
   const ClutterGenerator generator(base, params);
   recognition::SegmentationScoreParams score_params;
   score_params.min_object_pixels = params.min_object_pixels;
@@ -214,9 +216,13 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
     for (int i = 0; i < cloud.size(); ++i) {
       if (!cloud.IsValid(i)) truth[i] = 0;
     }
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<recognition::ContextSegments> contexts =
+        recognition::RunFrontEnd(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics, front_end);
+    const double front_end_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::vector<std::vector<int>> segments;
-    for (const recognition::ContextSegments& context :
-         recognition::RunFrontEnd(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics, front_end)) {
+    for (const recognition::ContextSegments& context : contexts) {
       for (const recognition::ObjectSegment& segment : context.segments) {
         segments.push_back(segment.pixels);
       }
@@ -229,6 +235,8 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
     view.pan_rad = scene.pan_rad;
     view.tilt_rad = tilt;
     view.score = recognition::ScoreSegmentation(truth, segments, score_params);
+    view.front_end_ms = front_end_ms;
+    if (sink) sink(scene, view, frame, truth, segments);
     views.push_back(view);
   }
   return views;

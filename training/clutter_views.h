@@ -1,15 +1,20 @@
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
-#include <vector>
 
 #include "core/pose.h"
 #include "recognition/front_end.h"
 #include "recognition/segmentation_score.h"
 #include "sim/gl/gl_context.h"
 #include "sim/world_config.h"
+
+namespace cogrec::sim {
+struct SimFrame;
+}
 
 namespace cogrec::training {
 
@@ -48,6 +53,7 @@ struct ClutterView {
   BasePose2d base;
   double pan_rad = 0.0, tilt_rad = 0.0;
   recognition::SegmentationScore score;
+  double front_end_ms = 0.0;  // contexts, octree and segmentation of the view's frame
 };
 
 // One randomized view: its world and where the robot looks from.
@@ -86,10 +92,17 @@ class ClutterGenerator {
 // when the catalogue or a mesh cannot be read.
 std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& catalogue_path);
 
+// Sees each view once it is scored: its world, the frame rendered, the ground truth the score
+// used (per pixel, 0 = none) and the segments (pixel indices), for pictures and world files.
+using ClutterViewSink =
+    std::function<void(const ClutterScene& scene, const ClutterView& view,
+                       const sim::SimFrame& frame, const std::vector<int>& truth,
+                       const std::vector<std::vector<int>>& segments)>;
+
 // Renders params.views views (each its own world, settled by the physics) and scores the front
 // end's segments against the rendered labels. Throws InputError for invalid params or files.
 std::vector<ClutterView> EvaluateClutterSegmentation(
     const sim::WorldConfig& base, const ClutterViewParams& params,
-    const recognition::FrontEndParams& front_end = {});
+    const recognition::FrontEndParams& front_end = {}, const ClutterViewSink& sink = nullptr);
 
 }  // namespace cogrec::training

@@ -19,3 +19,6 @@ cogrec_add_test(NAME run_cli_test SOURCES run_cli_test.cc
 add_dependencies(run_cli_test cogrec object_models)
 cogrec_add_test(NAME bad_input_test SOURCES bad_input_test.cc LABELS slow)
 add_dependencies(bad_input_test cogrec)
+cogrec_add_test(NAME evaluate_segmentation_cli_test SOURCES evaluate_segmentation_cli_test.cc
+  LIBS cogrec_sim nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
+add_dependencies(evaluate_segmentation_cli_test cogrec)
