@@ -68,16 +68,17 @@ int TestBench::UnoccludedPixelCount(int label, const RigidTransform& X_WC) {
     if (instance.label != 0 && instance.label == label) alone.push_back(instance);
   }
   if (alone.empty()) return 0;
+  // The object alone, then the whole scene again, also when the render throws.
   renderer_->SetInstances(std::move(alone));
-  RenderRequest request;
-  request.intrinsics = kinect_.rgb_intrinsics();
-  request.X_WC = X_WC;
-  request.color = false;
-  request.depth = false;
-  RenderImages images;
-  renderer_->Render(request, &images);
+  std::vector<std::uint16_t> labels;
+  try {
+    labels = RenderLabels(X_WC);
+  } catch (...) {
+    renderer_->SetInstances(instances_);
+    throw;
+  }
   renderer_->SetInstances(instances_);
-  return static_cast<int>(std::count(images.labels.begin(), images.labels.end(), label));
+  return static_cast<int>(std::count(labels.begin(), labels.end(), label));
 }
 
 std::vector<std::uint16_t> TestBench::RenderLabels(const RigidTransform& X_WC) {

@@ -191,6 +191,28 @@ TEST(TestBenchTest, EveryObjectInViewIsLabelled) {
   EXPECT_GE(visible, 4);
 }
 
+// The ground-truth views draw through one path: the cup hidden from the start corner is large
+// when drawn alone, and the scene is whole again afterwards.
+TEST(TestBenchTest, GroundTruthViewsLeaveTheSceneWhole) {
+  TestBench bench(LoadWorldConfig(kRoom), {});
+  const SimFrame shot = CaptureAtStart(&bench);
+  const RigidTransform& X_WC = shot.frame.X_WC;
+  const std::vector<std::uint16_t> before = bench.RenderLabels(X_WC);
+  EXPECT_EQ(before, shot.labels) << "the labels of a capture are the RGB camera's";
+  int cup = 0;
+  for (const SettledObject& object : bench.physics().objects()) {
+    if (object.model == "yellow_cup") cup = object.label_id;
+  }
+  ASSERT_GT(cup, 0);
+  const int seen = static_cast<int>(std::count(before.begin(), before.end(), cup));
+  const int alone = bench.UnoccludedPixelCount(cup, X_WC);
+  EXPECT_GT(alone, 300) << "the cup is in the field of view";
+  EXPECT_GT(alone, 10 * seen + 100) << "and hidden in the scene";
+  EXPECT_EQ(bench.RenderLabels(X_WC), before);
+  EXPECT_EQ(CaptureAtStart(&bench).labels, shot.labels);
+  EXPECT_EQ(bench.UnoccludedPixelCount(65000, X_WC), 0) << "no such object";
+}
+
 TEST(SimBackendTest, HonoursTheBackendContract) {
   TestBench bench(LoadWorldConfig(kRoom), {});
   SimBackend robot(&bench);
