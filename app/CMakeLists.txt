@@ -1,3 +1,8 @@
+# How a subcommand declares its options (flags, help, ranges, errors that name the flag).
+add_library(cogrec_command_options STATIC command_options.cc)
+target_include_directories(cogrec_command_options PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cogrec_command_options PUBLIC CLI11::CLI11 cogrec_core cogrec_sim)
+
 # The `cogrec` command line: one subcommand a file.
 add_executable(cogrec
   calibrate_command.cc
@@ -8,11 +13,12 @@ add_executable(cogrec
   recognize_command.cc
   render_command.cc
   run_command.cc
+  scenario_options.cc
   study_command.cc
   train_command.cc
 )
 target_include_directories(cogrec PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
+target_link_libraries(cogrec PRIVATE cogrec_command_options cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
   CLI11::CLI11 ${OpenCV_LIBS})
 target_link_libraries(cogrec PRIVATE cogrec_errand cogrec_study cogrec_study_report)
 target_link_libraries(cogrec PRIVATE cogrec_hw_kinect nlohmann_json::nlohmann_json)

@@ -24,14 +24,8 @@ struct EvaluateFlags {
   std::string world = "worlds/homemate_room.yaml";
   std::vector<std::string> objects;
   std::string models;
-  std::vector<double> distances_m = training::EvaluationParams{}.distances_m;
-  int azimuths = training::EvaluationParams{}.azimuths;
-  double azimuth_offset_steps = training::EvaluationParams{}.azimuth_offset_steps;
-  std::vector<double> light_scales = training::EvaluationParams{}.light_scales;
-  unsigned seed = training::EvaluationParams{}.seed;
+  training::EvaluationParams params;
   double min_posterior = 0.9;
-  bool geometric_only = false;
-  std::string context = "osmesa";
   std::string json;
 };
 
@@ -50,32 +44,15 @@ void WriteViews(const training::EvaluationReport& report, const EvaluateFlags& f
                      {"correct", v.RecognisedAsItself(flags.min_posterior)}});
   }
   const nlohmann::json root = {{"models", flags.models},
-                               {"seed", flags.seed},
+                               {"seed", flags.params.seed},
                                {"min_posterior", flags.min_posterior},
-                               {"geometric_only", flags.geometric_only},
+                               {"geometric_only", flags.params.geometric_only},
                                {"views", views}};
   WriteJsonFile(path, root);
 }
 
 int RunEvaluate(const EvaluateFlags& flags) {
-  training::EvaluationParams params;
-  params.distances_m = flags.distances_m;
-  params.azimuths = flags.azimuths;
-  params.azimuth_offset_steps = flags.azimuth_offset_steps;
-  params.light_scales = flags.light_scales;
-  params.seed = flags.seed;
-  params.geometric_only = flags.geometric_only;
-  params.context = sim::ParseGlContextKind(flags.context, "--context");
-  std::string error;
-  if (!params.IsValid(&error)) {
-    throw InputError(InFlagTerms(error, {{"EvaluationParams.distances_m", "--distances"},
-                                         {"EvaluationParams.azimuths", "--azimuths"},
-                                         {"EvaluationParams.light_scales", "--lights"},
-                                         {"EvaluationParams.azimuth_offset_steps", "--offset"}}));
-  }
-  if (!(flags.min_posterior >= 0.0 && flags.min_posterior <= 1.0)) {
-    throw InputError("--min-posterior: must be in [0, 1]");
-  }
+  const training::EvaluationParams& params = flags.params;
   if (!fs::exists(flags.models)) {
     throw InputError(flags.models + ": --models: no such file (write one with `cogrec train`)");
   }
@@ -118,52 +95,54 @@ int RunEvaluate(const EvaluateFlags& flags) {
 
 Action AddEvaluateCommand(CLI::App* evaluate) {
   auto flags = std::make_shared<EvaluateFlags>();
-  evaluate->add_option("--world", flags->world,
-                       "World file whose room, first table, robot and lights frame the views")
-      ->capture_default_str();
-  evaluate->add_option("--objects", flags->objects,
-                       "Catalogue objects to render, comma-separated; default: every one")
-      ->delimiter(',');
-  evaluate->add_option("--models", flags->models, "Object models file from `cogrec train`")
-      ->required();
-  evaluate->add_option("--distances", flags->distances_m,
-                       "Horizontal distances from the table centre to the robot base [m], "
-                       "comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  evaluate->add_option("--azimuths", flags->azimuths,
-                       "Base positions evenly spaced around the table at each distance")
-      ->capture_default_str();
-  evaluate->add_option("--offset", flags->azimuth_offset_steps,
-                       "Azimuths shifted by this fraction of a step, in [0, 1), so that they "
-                       "fall between training views")
-      ->capture_default_str();
-  evaluate->add_option("--lights", flags->light_scales,
-                       "Factors on the world's light intensities and ambient level, "
-                       "comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  evaluate->add_option("--seed", flags->seed,
-                       "Seed for physics placement and sensor noise (training uses 1)")
-      ->capture_default_str();
-  evaluate->add_option("--min-posterior", flags->min_posterior,
-                       "A view counts when its best match is the object with at least this "
-                       "posterior")
-      ->capture_default_str();
-  evaluate->add_flag("--geometric-only", flags->geometric_only,
-                     "Fuse only the nine geometric rows (colour and SIFT set to 0.5)");
-  evaluate->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  evaluate->add_option("--json", flags->json,
-                       "Also write every scored view to this JSON file (written whole or not at "
-                       "all)");
+  auto options = std::make_shared<CommandOptions>(evaluate);
+  training::EvaluationParams& params = flags->params;
+  options->Value("--world", &flags->world,
+                 "World file whose room, first table, robot and lights frame the views")
+      .ShowDefault();
+  options->List("--objects", &flags->objects,
+                "Catalogue objects to render, comma-separated; default: every one");
+  options->Value("--models", &flags->models, "Object models file from `cogrec train`").Required();
+  options->List("--distances", &params.distances_m,
+                "Horizontal distances from the table centre to the robot base [m], "
+                "comma-separated")
+      .ShowDefault()
+      .Sets("EvaluationParams.distances_m");
+  options->Value("--azimuths", &params.azimuths,
+                 "Base positions evenly spaced around the table at each distance")
+      .ShowDefault()
+      .Sets("EvaluationParams.azimuths");
+  options->Value("--offset", &params.azimuth_offset_steps,
+                 "Azimuths shifted by this fraction of a step, in [0, 1), so that they fall "
+                 "between training views")
+      .ShowDefault()
+      .Sets("EvaluationParams.azimuth_offset_steps");
+  options->List("--lights", &params.light_scales,
+                "Factors on the world's light intensities and ambient level, comma-separated")
+      .ShowDefault()
+      .Sets("EvaluationParams.light_scales");
+  options->Value("--seed", &params.seed,
+                 "Seed for physics placement and sensor noise (training uses 1)")
+      .ShowDefault();
+  options->Value("--min-posterior", &flags->min_posterior,
+                 "A view counts when its best match is the object with at least this posterior")
+      .ShowDefault()
+      .InRange(0.0, 1.0);
+  options->Switch("--geometric-only", &params.geometric_only,
+                  "Fuse only the nine geometric rows (colour and SIFT set to 0.5)");
+  options->GlContext(&params.context);
+  options->Value("--json", &flags->json,
+                 "Also write every scored view to this JSON file (written whole or not at all)");
   evaluate->footer(
       "Renders each object alone on the table as `cogrec train` does, at the views given, and "
       "recognises each look with the models: prints the confusion matrix (true object x best "
       "match), per object the views recognised as itself at --min-posterior, and every view "
       "below it. The tuning views of docs/recognition.md are --seed 3 --azimuths 7 --offset 0.3 "
       "and --seed 4 --azimuths 9 --offset 0.6, both with --distances 1.0,1.2,1.5 --lights 1,0.25.");
-  return [flags] { return RunEvaluate(*flags); };
+  return CheckedAction(options, [flags, options] {
+    options->CheckParams(flags->params);
+    return RunEvaluate(*flags);
+  });
 }
 
 }  // namespace cogrec::app

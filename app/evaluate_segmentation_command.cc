@@ -31,8 +31,8 @@ struct EvaluateSegmentationFlags {
   int rendered = 0;
   std::string world = "worlds/homemate_room.yaml";
   unsigned seed = 1;
-  std::string context = "osmesa";
-  double min_iou = 0.5;
+  sim::GlContextKind context = sim::GlContextKind::kOsmesa;
+  recognition::SegmentationScoreParams score;
   bool per_scene = false;
   std::vector<std::string> set;
   std::string json;
@@ -130,7 +130,7 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
   training::ClutterViewParams params;
   params.views = flags.rendered;
   params.seed = flags.seed;
-  params.context = sim::ParseGlContextKind(flags.context, "--context");
+  params.context = flags.context;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<training::ClutterView> views =
       training::EvaluateClutterSegmentation(sim::LoadWorldConfig(flags.world), params, front_params);
@@ -157,14 +157,10 @@ nlohmann::json ScoreJson(const recognition::SegmentationScore& s) {
 }
 
 int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
-  recognition::SegmentationScoreParams params;
-  params.min_iou = flags.min_iou;
-  std::string error;
-  if (!params.IsValid(&error)) throw InputError("--min-iou: must be in (0, 1]");
-  if (flags.mosd.empty() && flags.rendered <= 0) {
+  const recognition::SegmentationScoreParams& params = flags.score;
+  if (flags.mosd.empty() && flags.rendered == 0) {
     throw InputError("give the scenes to score: --mosd PATH (real scenes) or --rendered N");
   }
-  if (flags.rendered < 0) throw InputError("--rendered: must be 0 or more views");
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
   const recognition::FrontEndParams front_params = ParamsWithOverrides(flags.set);
   std::vector<fs::path> files;
@@ -197,10 +193,10 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   for (const auto& [category, entry] : by_category) PrintRow(category, entry.first, entry.second);
   PrintRow("all", static_cast<int>(scenes.size()), total);
   std::printf("%.1f ms a scene; IoU >= %g\n", ms / std::max<std::size_t>(1, scenes.size()),
-              flags.min_iou);
+              flags.score.min_iou);
 
   if (!flags.json.empty()) {
-    nlohmann::json root = {{"min_iou", flags.min_iou}, {"total", ScoreJson(total)}};
+    nlohmann::json root = {{"min_iou", flags.score.min_iou}, {"total", ScoreJson(total)}};
     for (const auto& [category, entry] : by_category) {
       root["categories"][category] = ScoreJson(entry.second);
       root["categories"][category]["scenes"] = entry.first;
@@ -221,30 +217,31 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
 
 Action AddEvaluateSegmentationCommand(CLI::App* command) {
   auto flags = std::make_shared<EvaluateSegmentationFlags>();
-  command->add_option("--mosd", flags->mosd,
-                      "Real scenes with mOSD ground truth: a labelled organized PCD, or a folder "
-                      "searched for *.pcd (such as ../shared/data/mOSD); repeatable");
-  command->add_option("--rendered", flags->rendered,
-                      "Also render this many randomized cluttered tables on the bench (3 to 15 "
-                      "objects apart, touching, one behind another, or cut by the image edge; "
-                      "one world a view) and score them against the rendered labels");
-  command->add_option("--world", flags->world,
-                      "World file whose room, first table, robot and lights the rendered views "
-                      "start from")
-      ->capture_default_str();
-  command->add_option("--seed", flags->seed, "Seed of the rendered views")->capture_default_str();
-  command->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  command->add_option("--min-iou", flags->min_iou,
-                      "An object is found when one segment covers it at this intersection over "
-                      "union")
-      ->capture_default_str();
-  command->add_option("--set", flags->set,
-                      "Change one front-end parameter, NAME=VALUE (such as "
-                      "segmentation.max_occluded_gap_m=0), to compare settings; repeatable");
-  command->add_flag("--per-scene", flags->per_scene, "Also print one line a scene");
-  command->add_option("--json", flags->json,
-                      "Also write the scores per scene and category to this JSON file");
+  auto options = std::make_shared<CommandOptions>(command);
+  options->Repeated("--mosd", &flags->mosd,
+                    "Real scenes with mOSD ground truth: a labelled organized PCD, or a folder "
+                    "searched for *.pcd (such as ../shared/data/mOSD); repeatable");
+  options->Value("--rendered", &flags->rendered,
+                 "Also render this many randomized cluttered tables on the bench (3 to 15 objects "
+                 "apart, touching, one behind another, or cut by the image edge; one world a "
+                 "view) and score them against the rendered labels")
+      .AtLeast(0);
+  options->Value("--world", &flags->world,
+                 "World file whose room, first table, robot and lights the rendered views start "
+                 "from")
+      .ShowDefault();
+  options->Value("--seed", &flags->seed, "Seed of the rendered views").ShowDefault();
+  options->GlContext(&flags->context);
+  options->Value("--min-iou", &flags->score.min_iou,
+                 "An object is found when one segment covers it at this intersection over union")
+      .ShowDefault()
+      .Sets("min_iou");
+  options->Repeated("--set", &flags->set,
+                    "Change one front-end parameter, NAME=VALUE (such as "
+                    "segmentation.max_occluded_gap_m=0), to compare settings; repeatable");
+  options->Switch("--per-scene", &flags->per_scene, "Also print one line a scene");
+  options->Value("--json", &flags->json,
+                 "Also write the scores per scene and category to this JSON file");
   command->footer(
       "Runs the recognition front end (contexts, octree, segmentation) on each scene and scores "
       "its segments against the ground truth: recall (objects covered by one segment at "
@@ -252,7 +249,10 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
       "glued objects (a segment holds a quarter of the object and a quarter of it is another "
       "object), per category of scene (mOSD) or arrangement (rendered) and in all. Rendered "
       "objects count when at least 300 of their pixels have depth.");
-  return [flags] { return RunEvaluateSegmentation(*flags); };
+  return CheckedAction(options, [flags, options] {
+    options->CheckParams(flags->score);
+    return RunEvaluateSegmentation(*flags);
+  });
 }
 
 }  // namespace cogrec::app

@@ -311,23 +311,24 @@ int RunRecognize(const RecognizeFlags& flags) {
 
 Action AddRecognizeCommand(CLI::App* recognize) {
   auto flags = std::make_shared<RecognizeFlags>();
-  CLI::Option* frame = recognize->add_option("--frame", flags->frame,
-                                             "Frame directory written by `cogrec render`");
-  CLI::Option* cloud = recognize->add_option(
-      "--cloud", flags->cloud,
-      "Organized PCD (x y z and rgb or rgba, camera optical frame), e.g. a Kinect capture");
-  frame->excludes(cloud);
-  recognize->add_option("--target", flags->target, "Name of the searched catalogue object");
-  recognize->add_option("--models", flags->models, "Trained object models file");
-  recognize->add_option("--out", flags->out, "Output directory (written whole or not at all)")
-      ->required();
+  auto options = std::make_shared<CommandOptions>(recognize);
+  CommandOptions::Option& frame =
+      options->Value("--frame", &flags->frame, "Frame directory written by `cogrec render`");
+  options->Value("--cloud", &flags->cloud,
+                 "Organized PCD (x y z and rgb or rgba, camera optical frame), e.g. a Kinect "
+                 "capture")
+      .Excludes(frame);
+  options->Value("--target", &flags->target, "Name of the searched catalogue object");
+  options->Value("--models", &flags->models, "Trained object models file");
+  options->Value("--out", &flags->out, "Output directory (written whole or not at all)")
+      .Required();
   recognize->footer(
       "Writes DIR/recognition.json (contexts and objects in W, occlusion boundary cells, feature "
       "confidences, timings per stage in ms), DIR/segments.png (16-bit, 0 = no object, k = "
       "object k of the json) and DIR/segments_preview.png (RGB with the objects outlined and "
       "their occlusion boundary cells as red rings). Without a camera pose (--cloud), W is the "
       "camera frame levelled by the table.");
-  return [flags] { return RunRecognize(*flags); };
+  return CheckedAction(options, [flags] { return RunRecognize(*flags); });
 }
 
 }  // namespace cogrec::app

@@ -3,19 +3,18 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/scenario_options.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "errand/scenario.h"
 #include "errand/scenario_run.h"
 #include "hw/fakenect_dump.h"
 #include "hw/kinect_registration.h"
-#include "sim/gl/gl_context.h"
 
 namespace cogrec::app {
 namespace {
@@ -23,13 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RecordFlags {
-  std::string scenario;
+  ScenarioRunFlags scenario;
   std::string fakenect;
-  std::string planner;
-  std::optional<unsigned> seed;
-  std::string context = "osmesa";
-  std::string models = errand::DefaultObjectModelsPath();
-  bool quiet = false;
 };
 
 nlohmann::json RowMajor(const RigidTransform& X) {
@@ -61,13 +55,8 @@ int RunRecord(const RecordFlags& flags) {
     throw InputError("--fakenect " + flags.fakenect + ": exists and is not an empty directory; "
                      "choose another");
   }
-  errand::RunOptions options;
-  options.context = sim::ParseGlContextKind(flags.context, "--context");
-  if (!flags.planner.empty()) options.planner = flags.planner;
-  options.seed = flags.seed;
-  options.models_path = flags.models;
-  options.progress = !flags.quiet;
-  const errand::Scenario scenario = errand::LoadScenario(flags.scenario);
+  errand::RunOptions options = flags.scenario.Options();
+  const errand::Scenario scenario = errand::LoadScenario(flags.scenario.scenario);
   std::size_t looks = 0;
   WriteAtomically(dir, OutputKind::kDirectory, [&](const fs::path& staging) {
     hw::FakenectDumpWriter writer(staging);
@@ -121,27 +110,18 @@ int RunRecord(const RecordFlags& flags) {
 
 Action AddRecordCommand(CLI::App* record) {
   auto flags = std::make_shared<RecordFlags>();
-  record->add_option("scenario", flags->scenario, "Scenario file, e.g. scenarios/paper_case_study.yaml")
-      ->required();
-  record->add_option("--fakenect", flags->fakenect,
-                     "Dump directory to write (written whole or not at all)")
-      ->required();
-  record->add_option("--planner", flags->planner,
-                     "Next-best-pose planner instead of the scenario's: proposed, random, "
-                     "nearest, coverage or occlusion_blind");
-  record->add_option("--seed", flags->seed, "Seed instead of the scenario's");
-  record->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  record->add_option("--models", flags->models, "Object models from `cogrec train`")
-      ->capture_default_str();
-  record->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
+  auto options = std::make_shared<CommandOptions>(record);
+  DeclareScenarioRunOptions(options.get(), &flags->scenario);
+  options->Value("--fakenect", &flags->fakenect,
+                 "Dump directory to write (written whole or not at all)")
+      .Required();
   record->footer(
       "Runs the scenario as `cogrec run` does and writes every look as libfreenect's fakenect "
       "dump: INDEX.txt, a-*.dump (accelerometer), r-*.ppm (RGB), d-*.pgm (raw 11-bit "
       "disparity, host byte order, 2047 = none), plus kinect_registration.json (what the "
       "Kinect driver needs on replay) and frames.json (camera poses per frame). "
       "See docs/hardware.md.");
-  return [flags] { return RunRecord(*flags); };
+  return CheckedAction(options, [flags] { return RunRecord(*flags); });
 }
 
 }  // namespace cogrec::app

@@ -19,31 +19,30 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 struct RenderFlags {
   std::string world;
-  std::string robot;
+  std::optional<BasePose2d> robot;
   std::optional<double> pan_deg;
   std::optional<double> tilt_deg;
-  std::string context = "osmesa";
+  sim::GlContextKind context = sim::GlContextKind::kOsmesa;
   std::optional<unsigned> seed;
   bool ideal = false;
   std::string out;
 };
 
-BasePose2d ParseRobotPose(const std::string& text) {
+std::optional<BasePose2d> ParseRobotPose(const std::string& text, const std::string& flag) {
   std::istringstream in(text);
   double values[3];
   char comma1 = 0, comma2 = 0;
   if (!(in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' ||
       comma2 != ',' || !(in >> std::ws).eof()) {
-    throw InputError("--robot: expected X,Y,YAW_DEG (metres, metres, degrees), got '" + text +
+    throw InputError(flag + ": expected X,Y,YAW_DEG (metres, metres, degrees), got '" + text +
                      "'");
   }
-  return {values[0], values[1], values[2] * kDegToRad};
+  return BasePose2d{values[0], values[1], values[2] * kDegToRad};
 }
 
 int RunRender(const RenderFlags& flags) {
-  const sim::GlContextKind context = sim::ParseGlContextKind(flags.context, "--context");
-  std::optional<BasePose2d> start;
-  if (!flags.robot.empty()) start = ParseRobotPose(flags.robot);
+  const sim::GlContextKind context = flags.context;
+  const std::optional<BasePose2d>& start = flags.robot;
   const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
 
   sim::TestBenchOptions options;
@@ -90,26 +89,25 @@ int RunRender(const RenderFlags& flags) {
 
 Action AddRenderCommand(CLI::App* render) {
   auto flags = std::make_shared<RenderFlags>();
-  render->add_option("world", flags->world, "World file, e.g. worlds/homemate_room.yaml")
-      ->required();
-  render->add_option("--robot", flags->robot,
-                     "Base pose X,Y,YAW_DEG in the world frame [m, m, deg]; default: the "
-                     "world's robot start");
-  render->add_option("--pan", flags->pan_deg, "Camera pan [deg]; default: the world's");
-  render->add_option("--tilt", flags->tilt_deg,
-                     "Camera tilt [deg], negative looks down; default: the world's");
-  render->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  render->add_option("--seed", flags->seed,
-                     "Seed for physics placement and sensor noise; default: the world's");
-  render->add_flag("--ideal", flags->ideal, "Turn every Kinect effect off (exact depth, no noise)");
-  render->add_option("--out", flags->out, "Output directory (written whole or not at all)")
-      ->required();
+  auto options = std::make_shared<CommandOptions>(render);
+  options->Value("world", &flags->world, "World file, e.g. worlds/homemate_room.yaml").Required();
+  options->Parsed<std::optional<BasePose2d>>(
+      "--robot", &flags->robot, "", ParseRobotPose,
+      "Base pose X,Y,YAW_DEG in the world frame [m, m, deg]; default: the world's robot start");
+  options->Value("--pan", &flags->pan_deg, "Camera pan [deg]; default: the world's");
+  options->Value("--tilt", &flags->tilt_deg,
+                 "Camera tilt [deg], negative looks down; default: the world's");
+  options->GlContext(&flags->context);
+  options->Value("--seed", &flags->seed,
+                 "Seed for physics placement and sensor noise; default: the world's");
+  options->Switch("--ideal", &flags->ideal, "Turn every Kinect effect off (exact depth, no noise)");
+  options->Value("--out", &flags->out, "Output directory (written whole or not at all)")
+      .Required();
   render->footer(
       "Writes DIR/rgb.png, depth.png (16-bit mm, registered to rgb), depth_raw.png (16-bit mm on "
       "the depth camera's grid), disparity_raw.png (11-bit raw disparity), labels.png (16-bit instance ids), cloud.pcd (organized XYZRGB, camera "
       "optical frame) frame.json (intrinsics, X_WC, id-to-object map, seed, context) and preview.png (RGB, false-colour depth and labels side by side).");
-  return [flags] { return RunRender(*flags); };
+  return CheckedAction(options, [flags] { return RunRender(*flags); });
 }
 
 }  // namespace cogrec::app

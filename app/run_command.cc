@@ -1,36 +1,25 @@
 #include <cstdio>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "app/commands.h"
+#include "app/scenario_options.h"
 #include "errand/scenario.h"
 #include "errand/scenario_run.h"
-#include "sim/gl/gl_context.h"
 
 namespace cogrec::app {
 namespace {
 
 struct RunFlags {
-  std::string scenario;
-  std::string planner;
-  std::optional<unsigned> seed;
-  std::string context = "osmesa";
-  std::string models = errand::DefaultObjectModelsPath();
+  ScenarioRunFlags scenario;
   std::string out;
-  bool quiet = false;
 };
 
 int RunRun(const RunFlags& flags) {
-  errand::RunOptions options;
-  options.context = sim::ParseGlContextKind(flags.context, "--context");
-  if (!flags.planner.empty()) options.planner = flags.planner;
-  options.seed = flags.seed;
-  options.models_path = flags.models;
+  errand::RunOptions options = flags.scenario.Options();
   options.out_dir = flags.out;
-  options.progress = !flags.quiet;
   // The scenario, its world and every name in them are checked before anything is rendered.
-  const errand::Scenario scenario = errand::LoadScenario(flags.scenario);
+  const errand::Scenario scenario = errand::LoadScenario(flags.scenario.scenario);
   const errand::RunOutcome outcome = errand::RunScenario(scenario, options);
   const errand::ErrandResult& r = outcome.result;
   if (r.found) {
@@ -51,21 +40,10 @@ int RunRun(const RunFlags& flags) {
 
 Action AddRunCommand(CLI::App* run) {
   auto flags = std::make_shared<RunFlags>();
-  run->add_option("scenario", flags->scenario, "Scenario file, e.g. scenarios/paper_case_study.yaml")
-      ->required();
-  run->add_option("--planner", flags->planner,
-                  "Next-best-pose planner instead of the scenario's: proposed, random, nearest, "
-                  "coverage or occlusion_blind");
-  run->add_option("--seed", flags->seed,
-                  "Seed for physics placement, sensor noise and the random planner; default: the "
-                  "scenario's");
-  run->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  run->add_option("--models", flags->models, "Object models from `cogrec train`")
-      ->capture_default_str();
-  run->add_option("--out", flags->out, "Report directory (written whole or not at all)")
-      ->required();
-  run->add_flag("--quiet", flags->quiet, "No progress lines on stderr");
+  auto options = std::make_shared<CommandOptions>(run);
+  DeclareScenarioRunOptions(options.get(), &flags->scenario);
+  options->Value("--out", &flags->out, "Report directory (written whole or not at all)")
+      .Required();
   run->footer(
       "Runs the errand on the simulated robot: look, recognise, share the observation with the "
       "search, move to the next best pose, until the target's posterior reaches the scenario's "
@@ -74,7 +52,7 @@ Action AddRunCommand(CLI::App* run) {
       "DIR/pose_NN_rgb.png (segments, target candidate), _depth.png and _map.png (belief, "
       "occluded area, objects, field of view). Exit status 0 when the run completed, found or "
       "not.");
-  return [flags] { return RunRun(*flags); };
+  return CheckedAction(options, [flags] { return RunRun(*flags); });
 }
 
 }  // namespace cogrec::app

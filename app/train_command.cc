@@ -20,28 +20,12 @@ namespace fs = std::filesystem;
 struct TrainFlags {
   std::string world = "worlds/homemate_room.yaml";
   std::vector<std::string> objects;
-  std::vector<double> distances_m = training::TrainingParams{}.distances_m;
-  int azimuths = training::TrainingParams{}.azimuths;
-  std::vector<double> light_scales = training::TrainingParams{}.light_scales;
-  unsigned seed = training::TrainingParams{}.seed;
-  std::string context = "osmesa";
+  training::TrainingParams params;
   std::string out;
 };
 
 int RunTrain(const TrainFlags& flags) {
-  training::TrainingParams params;
-  params.distances_m = flags.distances_m;
-  params.azimuths = flags.azimuths;
-  params.light_scales = flags.light_scales;
-  params.seed = flags.seed;
-  params.context = sim::ParseGlContextKind(flags.context, "--context");
-  std::string error;
-  if (!params.IsValid(&error)) {
-    throw InputError(InFlagTerms(error, {{"TrainingParams.distances_m", "--distances"},
-                                         {"TrainingParams.azimuths", "--azimuths"},
-                                         {"TrainingParams.light_scales", "--lights"}}));
-  }
-
+  const training::TrainingParams& params = flags.params;
   const sim::WorldConfig world = sim::LoadWorldConfig(flags.world);
   std::vector<std::string> objects = flags.objects;
   if (objects.empty()) {
@@ -70,39 +54,43 @@ int RunTrain(const TrainFlags& flags) {
 
 Action AddTrainCommand(CLI::App* train) {
   auto flags = std::make_shared<TrainFlags>();
-  train->add_option("--world", flags->world,
-                    "World file whose room, first table, robot and lights frame the training views")
-      ->capture_default_str();
-  train->add_option("--objects", flags->objects,
-                    "Catalogue objects to train, comma-separated; default: every catalogue object")
-      ->delimiter(',');
-  train->add_option("--distances", flags->distances_m,
-                    "Horizontal distances from the table centre to the robot base [m], "
-                    "comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  train->add_option("--azimuths", flags->azimuths,
-                    "Base positions evenly spaced around the table at each distance")
-      ->capture_default_str();
-  train->add_option("--lights", flags->light_scales,
-                    "Factors on the world's light intensities and ambient level, comma-separated "
-                    "(1 = as in the world file)")
-      ->delimiter(',')
-      ->capture_default_str();
-  train->add_option("--seed", flags->seed,
-                    "Seed for physics placement and sensor noise; the same seed gives the same file")
-      ->capture_default_str();
-  train->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
-  train->add_option("--out", flags->out,
-                    "Object models file to write (JSON, written whole or not at all)")
-      ->required();
+  auto options = std::make_shared<CommandOptions>(train);
+  training::TrainingParams& params = flags->params;
+  options->Value("--world", &flags->world,
+                 "World file whose room, first table, robot and lights frame the training views")
+      .ShowDefault();
+  options->List("--objects", &flags->objects,
+                "Catalogue objects to train, comma-separated; default: every catalogue object");
+  options->List("--distances", &params.distances_m,
+                "Horizontal distances from the table centre to the robot base [m], "
+                "comma-separated")
+      .ShowDefault()
+      .Sets("TrainingParams.distances_m");
+  options->Value("--azimuths", &params.azimuths,
+                 "Base positions evenly spaced around the table at each distance")
+      .ShowDefault()
+      .Sets("TrainingParams.azimuths");
+  options->List("--lights", &params.light_scales,
+                "Factors on the world's light intensities and ambient level, comma-separated "
+                "(1 = as in the world file)")
+      .ShowDefault()
+      .Sets("TrainingParams.light_scales");
+  options->Value("--seed", &params.seed,
+                 "Seed for physics placement and sensor noise; the same seed gives the same file")
+      .ShowDefault();
+  options->GlContext(&params.context);
+  options->Value("--out", &flags->out,
+                 "Object models file to write (JSON, written whole or not at all)")
+      .Required();
   train->footer(
       "Renders each object alone on the table from every distance x azimuth x light, runs the "
       "recognizer on each frame and fits each object's likelihood models (geometric Gaussians, "
       "colour exemplar views, SIFT bank). Poses where the base would collide are skipped. The file "
       "is what `cogrec recognize --models` loads.");
-  return [flags] { return RunTrain(*flags); };
+  return CheckedAction(options, [flags, options] {
+    options->CheckParams(flags->params);
+    return RunTrain(*flags);
+  });
 }
 
 }  // namespace cogrec::app

@@ -19,3 +19,5 @@ cogrec_add_test(NAME run_cli_test SOURCES run_cli_test.cc
 add_dependencies(run_cli_test cogrec object_models)
 cogrec_add_test(NAME bad_input_test SOURCES bad_input_test.cc LABELS slow)
 add_dependencies(bad_input_test cogrec)
+cogrec_add_test(NAME command_options_test SOURCES command_options_test.cc
+  LIBS cogrec_command_options)

@@ -314,6 +314,21 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
                                    Out("fl8"),
        "--planner.*psychic"},
       {"no subcommand", "", "subcommand", 2},
+      // Flags that set a params field: the error names the flag, never the field.
+      {"calibrate distance bins not increasing",
+       "calibrate --models " + models + " --distances 1.2,0.9 --out " + Out("fl9"),
+       "^cogrec: --distances: must be strictly increasing positive metres, got"},
+      {"calibrate light bin above 1",
+       "calibrate --models " + models + " --lights 0.5,2 --out " + Out("fl10"),
+       "^cogrec: --lights: must be strictly increasing numbers in \\(0, 1\\]"},
+      {"calibrate angle bin above 90",
+       "calibrate --models " + models + " --angles 10,95 --out " + Out("fl11"),
+       "^cogrec: --angles: must be strictly increasing degrees"},
+      {"calibrate min-posterior above 1",
+       "calibrate --models " + models + " --min-posterior 1.5 --out " + Out("fl12"),
+       "^cogrec: --min-posterior: must be in \\[0, 1\\], got 1.5"},
+      {"evaluate-segmentation rendered views negative",
+       "evaluate-segmentation --rendered -2", "^cogrec: --rendered: must be at least 0, got -2"},
   };
   ASSERT_GE(rows.size(), 40u);
   for (const Row& row : rows) {
@@ -325,6 +340,9 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
         << run.stderr_text;
     EXPECT_TRUE(std::regex_search(run.stderr_text, std::regex(row.pattern))) << run.stderr_text;
     EXPECT_EQ(run.stderr_text.find("internal error"), std::string::npos) << run.stderr_text;
+    // Not a params struct's field ("CalibrationParams.distance_bins_m") in the user's face.
+    EXPECT_FALSE(std::regex_search(run.stderr_text, std::regex("[A-Za-z]+Params\\.")))
+        << run.stderr_text;
   }
   // Nothing left behind as if it were a result.
   EXPECT_FALSE(fs::exists(dir_ / "out")) << "an output directory was written for bad input";
