@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/input_error.h"
+#include "recognition/polygon.h"
 
 namespace cogrec::recognition {
 namespace {
@@ -87,29 +88,6 @@ double LevelPointShare(const OrganizedCloud& cloud, const std::vector<int>& pixe
     if (std::abs(normal.dot(n)) / norm >= cos_max) ++level;
   }
   return measured == 0 ? 0.0 : static_cast<double>(level) / measured;
-}
-
-// Andrew's monotone chain; counter-clockwise, no repeated first point.
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
-  if (pts.size() < 3) return pts;
-  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-  };
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
-    hull[k++] = pts[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
 }
 
 // The frame sampled every `stride` pixels of every `stride`-th row: grid cell -> sample index,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <numbers>
 #include <set>
 #include <utility>
@@ -16,31 +15,6 @@ namespace cogrec::recognition {
 namespace {
 
 using Polygon = std::vector<Eigen::Vector2d>;
-
-double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Monotone chain; counter-clockwise, without repeated or collinear points.
-Polygon ConvexHull(Polygon points) {
-  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return points;
-  Polygon hull(2 * points.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
-    hull[k++] = points[i];
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
-    while (k >= lower && Cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0) --k;
-    hull[k++] = points[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 Eigen::Vector2d Centroid(const Polygon& polygon) {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -67,30 +41,10 @@ bool ConvexContains(const Polygon& hull, const Eigen::Vector2d& p) {
   return true;
 }
 
-// Sides (width <= length) of the minimum-area rectangle around a convex polygon: one side of
-// that rectangle lies along an edge of the polygon.
-std::pair<double, double> MinAreaRectangle(const Polygon& hull) {
-  if (hull.size() < 2) return {0.0, 0.0};
-  double best_area = std::numeric_limits<double>::infinity();
-  std::pair<double, double> best{0.0, 0.0};
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d edge = hull[(i + 1) % hull.size()] - hull[i];
-    if (edge.norm() == 0.0) continue;
-    const Eigen::Vector2d u = edge.normalized();
-    const Eigen::Vector2d v(-u.y(), u.x());
-    double u_lo = 0.0, u_hi = 0.0, v_lo = 0.0, v_hi = 0.0;
-    for (const Eigen::Vector2d& p : hull) {
-      const double a = u.dot(p - hull[i]), b = v.dot(p - hull[i]);
-      u_lo = std::min(u_lo, a), u_hi = std::max(u_hi, a);
-      v_lo = std::min(v_lo, b), v_hi = std::max(v_hi, b);
-    }
-    const double a = u_hi - u_lo, b = v_hi - v_lo;
-    if (a * b < best_area) {
-      best_area = a * b;
-      best = {std::min(a, b), std::max(a, b)};
-    }
-  }
-  return best;
+// Sides (width <= length) of the minimum-area rectangle around a convex polygon.
+std::pair<double, double> RectangleSides(const Polygon& hull) {
+  const Rectangle2d r = MinAreaRectangle(hull);
+  return {std::min(r.along_m, r.across_m), std::max(r.along_m, r.across_m)};
 }
 
 std::pair<long, long> ColumnKey(const Eigen::Vector3d& p, double cell_size_m) {
@@ -164,8 +118,8 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
 
   const Polygon top_hull = ConvexHull(top_xy);
   f.top_area_m2 = PolygonArea(top_hull);
-  std::tie(f.top_width_m, f.top_length_m) = MinAreaRectangle(top_hull);
-  f.middle_width_m = MinAreaRectangle(ConvexHull(middle_xy)).first;
+  std::tie(f.top_width_m, f.top_length_m) = RectangleSides(top_hull);
+  f.middle_width_m = RectangleSides(ConvexHull(middle_xy)).first;
 
   // Circle of the top hull's area around its centroid.
   const Eigen::Vector2d centre = Centroid(top_hull);

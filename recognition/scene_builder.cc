@@ -3,70 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <unordered_set>
 
 #include "recognition/geometric_features.h"
+#include "recognition/polygon.h"
 
 namespace cogrec::recognition {
 namespace {
-
-double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-// Monotone chain, counter-clockwise, no repeated first point.
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && Cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
-    hull[k++] = pts[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 struct Rectangle {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   double width = 0.0, depth = 0.0, yaw = 0.0;
 };
 
-// Minimum-area enclosing rectangle: one of its sides lies on a hull edge.
-Rectangle MinAreaRectangle(const std::vector<Eigen::Vector2d>& points) {
-  const std::vector<Eigen::Vector2d> hull = ConvexHull(points);
-  Rectangle best;
-  if (hull.empty()) return best;
-  double best_area = std::numeric_limits<double>::infinity();
-  const std::size_t n = hull.size();
-  for (std::size_t e = 0; e < std::max<std::size_t>(n, 1); ++e) {
-    Eigen::Vector2d axis = n >= 2 ? Eigen::Vector2d(hull[(e + 1) % n] - hull[e])
-                                  : Eigen::Vector2d::UnitX();
-    if (axis.norm() <= 0.0) continue;
-    axis.normalize();
-    const Eigen::Vector2d normal(-axis.y(), axis.x());
-    double lo_a = std::numeric_limits<double>::infinity(), hi_a = -lo_a, lo_n = lo_a, hi_n = -lo_a;
-    for (const Eigen::Vector2d& p : hull) {
-      lo_a = std::min(lo_a, p.dot(axis)), hi_a = std::max(hi_a, p.dot(axis));
-      lo_n = std::min(lo_n, p.dot(normal)), hi_n = std::max(hi_n, p.dot(normal));
-    }
-    const double area = (hi_a - lo_a) * (hi_n - lo_n);
-    if (area >= best_area) continue;
-    best_area = area;
-    best.center = 0.5 * (lo_a + hi_a) * axis + 0.5 * (lo_n + hi_n) * normal;
-    best.width = hi_a - lo_a;
-    best.depth = hi_n - lo_n;
-    best.yaw = std::atan2(axis.y(), axis.x());
-  }
+// Minimum-area enclosing rectangle of the points, its yaw in [-pi/4, pi/4).
+Rectangle MinAreaRectangleOf(const std::vector<Eigen::Vector2d>& points) {
+  const Rectangle2d r = MinAreaRectangle(ConvexHull(points));
+  Rectangle best{r.center, r.along_m, r.across_m, std::atan2(r.axis.y(), r.axis.x())};
   // One box, four yaws: keep the one in [-pi/4, pi/4), swapping width and depth by quarter turns.
   while (best.yaw >= M_PI / 4.0) best.yaw -= M_PI / 2.0, std::swap(best.width, best.depth);
   while (best.yaw < -M_PI / 4.0) best.yaw += M_PI / 2.0, std::swap(best.width, best.depth);
@@ -104,7 +57,7 @@ ObjectBox FitObjectBox(const Octree& octree, const Context& context, const Objec
   }
   // The top as the geometric features take it, so that a stray cell above a rim does not set it.
   const double top = SegmentTopHeight(octree, segment, context);
-  const Rectangle rectangle = MinAreaRectangle(xy_W);
+  const Rectangle rectangle = MinAreaRectangleOf(xy_W);
   const Eigen::Vector3d n_W = X_WC.linear() * context.normal_C;
   const double d_W = context.offset_m - n_W.dot(X_WC.translation());
   ObjectBox box;

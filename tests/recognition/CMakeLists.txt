@@ -7,6 +7,7 @@ cogrec_add_test(NAME floor_obstacles_test SOURCES floor_obstacles_test.cc
 cogrec_add_test(NAME occlusion_boundary_test SOURCES occlusion_boundary_test.cc
   LIBS cogrec_recognition)
 cogrec_add_test(NAME scene_builder_test SOURCES scene_builder_test.cc LIBS cogrec_recognition)
+cogrec_add_test(NAME polygon_test SOURCES polygon_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME fusion_test SOURCES fusion_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME features_test SOURCES features_test.cc LIBS cogrec_recognition)
 cogrec_add_test(NAME model_training_test SOURCES model_training_test.cc LIBS cogrec_recognition)
