@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "core/input_error.h"
 #include "errand/scenario.h"
@@ -171,19 +172,26 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
   }
 
   const double world_time_s = SecondsSince(world_start);
-  const std::string scenario_path = (fs::path(dir) / "scenario.yaml").string();
+  // One scenario for every planner, read from the file a rerun reads.
+  std::optional<errand::Scenario> scenario;
+  std::string scenario_error;
+  try {
+    scenario = errand::LoadScenario((fs::path(dir) / "scenario.yaml").string());
+  } catch (const std::exception& e) {
+    scenario_error = e.what();
+  }
   for (int p : planners) {
     nlohmann::json line = TrialHead(study_, key, p);
     line["findable"] = findability.findable;
     line["best_view"] = ViewJson(findability.best);
     const auto start = Clock::now();
     try {
-      const errand::Scenario scenario = errand::LoadScenario(scenario_path);
+      if (!scenario) throw InputError(scenario_error);
       errand::RunOptions options;
       options.planner = study_.planners[p];
       options.context = context_;
       options.models = models_;
-      const errand::RunOutcome outcome = errand::RunScenario(scenario, options);
+      const errand::RunOutcome outcome = errand::RunScenario(*scenario, options);
       const errand::ErrandResult& r = outcome.result;
       line["found"] = r.found;
       line["wrong_object"] =
