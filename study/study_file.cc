@@ -121,7 +121,7 @@ StudyConfig LoadStudy(const std::string& path) {
   for (const Condition& condition : study.conditions) {
     for (const std::string& target : study.targets) {
       try {
-        const WorldGenerator generator(condition.worlds, target);
+        const WorldGenerator generator(condition.worlds, target, &study.footprints);
       } catch (const InputError& e) {
         throw InputError(path + ": conditions '" + condition.name + "': " + e.what());
       }

@@ -34,6 +34,9 @@ struct StudyConfig {
   // A confirmed estimate farther than this from the target's centre is the wrong object [m].
   double wrong_object_m = 0.1;
   std::string detection_model_path;  // empty: the scenarios' default table
+  // The footprints of the base worlds' catalogues, measured once by LoadStudy for every world
+  // generator of the study (forked workers inherit them).
+  FootprintCache footprints;
 
   int worlds() const {
     return static_cast<int>(conditions.size() * targets.size()) * trials;

@@ -90,7 +90,11 @@ void WriteScenario(const StudyConfig& study, const WorldKey& key, const std::str
 
 TrialRunner::TrialRunner(const StudyConfig& study, std::string out_dir,
                          const recognition::ObjectModelSet* models, sim::GlContextKind context)
-    : study_(study), out_dir_(std::move(out_dir)), models_(models), context_(context) {}
+    : study_(study),
+      out_dir_(std::move(out_dir)),
+      models_(models),
+      context_(context),
+      footprints_(study.footprints) {}
 
 TrialRunner::~TrialRunner() = default;
 
@@ -104,7 +108,7 @@ const WorldGenerator& TrialRunner::GeneratorFor(const WorldKey& key) {
   auto& generator = generators_[{key.condition, key.target}];
   if (!generator) {
     generator = std::make_unique<WorldGenerator>(study_.conditions[key.condition].worlds,
-                                                 study_.targets[key.target]);
+                                                 study_.targets[key.target], &footprints_);
   }
   return *generator;
 }

@@ -43,6 +43,7 @@ class TrialRunner {
   std::string out_dir_;
   const recognition::ObjectModelSet* models_;
   sim::GlContextKind context_;
+  FootprintCache footprints_;  // the study's, for the generators
   std::map<std::pair<int, int>, std::unique_ptr<WorldGenerator>> generators_;
 };
 

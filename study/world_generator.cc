@@ -211,7 +211,8 @@ WorldDistribution ReadWorldDistribution(const YamlReader& reader,
   return d;
 }
 
-WorldGenerator::WorldGenerator(WorldDistribution distribution, std::string target)
+WorldGenerator::WorldGenerator(WorldDistribution distribution, std::string target,
+                               FootprintCache* footprints)
     : distribution_(std::move(distribution)), target_(std::move(target)) {
   base_ = sim::LoadWorldConfig(distribution_.base_world);
   if (base_.tables.empty()) {
@@ -229,20 +230,29 @@ WorldGenerator::WorldGenerator(WorldDistribution distribution, std::string targe
   for (const std::string& name : distribution_.occluder_models) {
     catalogue.Get(name, "occluders.models");
   }
-  for (const auto& f : training::CatalogueFootprints(base_.catalogue_path)) {
-    const Footprint footprint{f.model, f.half_x_m, f.half_y_m};
+  FootprintCache local;
+  FootprintCache& cache = footprints ? *footprints : local;
+  auto cached = cache.find(base_.catalogue_path);
+  if (cached == cache.end()) {
+    std::vector<ModelFootprint> measured;
+    for (const auto& f : training::CatalogueFootprints(base_.catalogue_path)) {
+      measured.push_back({f.model, f.half_x_m, f.half_y_m});
+    }
+    cached = cache.emplace(base_.catalogue_path, std::move(measured)).first;
+  }
+  for (const ModelFootprint& f : cached->second) {
     const sim::CatalogueEntry& entry = catalogue.entries.at(f.model);
     const bool occluder = entry.role == sim::CatalogueEntry::Role::kOccluder;
     auto listed = [&](const std::vector<std::string>& names) {
       return std::find(names.begin(), names.end(), f.model) != names.end();
     };
-    if (f.model == target_) target_footprint_ = footprint;
+    if (f.model == target_) target_footprint_ = f;
     if (f.model != target_ && (distribution_.clutter_models.empty() ? !occluder
                                                                     : listed(distribution_.clutter_models))) {
-      clutter_.push_back(footprint);
+      clutter_.push_back(f);
     }
     if (distribution_.occluder_models.empty() ? occluder : listed(distribution_.occluder_models)) {
-      occluders_.push_back(footprint);
+      occluders_.push_back(f);
     }
   }
   if (distribution_.clutter_count.hi > 0 && clutter_.empty()) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -71,22 +72,31 @@ struct GeneratedWorld {
   int clutter = 0, occluders = 0;  // objects placed (fewer than drawn when a table is full)
 };
 
+// A catalogue model's footprint on a table: the half extents of its mesh's xy bounds [m].
+struct ModelFootprint {
+  std::string model;
+  double half_x_m = 0.0, half_y_m = 0.0;
+};
+
+// The footprints of every model of a catalogue, by the catalogue's path. Measuring them reads
+// every mesh, so a study measures each catalogue once and hands the cache to its generators.
+using FootprintCache = std::map<std::string, std::vector<ModelFootprint>>;
+
 // Draws worlds of a distribution for a target. Everything of a world comes from (seed, attempt):
 // attempt > 0 draws another world for the same trial when the physics rejected one.
 class WorldGenerator {
  public:
-  // Reads the base world, the catalogue and the meshes' footprints; throws InputError for a model
-  // name the catalogue does not know or a target that is not a catalogue target.
-  WorldGenerator(WorldDistribution distribution, std::string target);
+  // Reads the base world, the catalogue and the meshes' footprints (from `footprints` when it
+  // holds the catalogue's, and added to it when not); throws InputError for a model name the
+  // catalogue does not know or a target that is not a catalogue target.
+  WorldGenerator(WorldDistribution distribution, std::string target,
+                 FootprintCache* footprints = nullptr);
 
   GeneratedWorld Make(std::uint32_t seed, int attempt = 0) const;
 
   const WorldDistribution& distribution() const { return distribution_; }
 
-  struct Footprint {
-    std::string model;
-    double half_x_m = 0.0, half_y_m = 0.0;  // half extents of the mesh's xy bounds [m]
-  };
+  using Footprint = ModelFootprint;
 
  private:
   WorldDistribution distribution_;

@@ -152,5 +152,29 @@ TEST(StudyFile, WorldSeedsDependOnTheirCellOnly) {
   EXPECT_EQ(seeds.size(), 6u);
 }
 
+// LoadStudy measures each catalogue's footprints once; generators given them draw the very worlds
+// of generators that measure their own.
+TEST(StudyFile, FootprintsAreMeasuredOnceAndDrawTheSameWorlds) {
+  const StudyConfig study =
+      LoadStudy(std::string(COGREC_SOURCE_DIR) + "/tests/study/data/tiny_study.yaml");
+  ASSERT_EQ(study.footprints.size(), 1u) << "one base world, one catalogue";
+  const std::vector<ModelFootprint>& footprints = study.footprints.begin()->second;
+  ASSERT_FALSE(footprints.empty());
+  for (const ModelFootprint& f : footprints) {
+    EXPECT_GT(f.half_x_m, 0.0) << f.model;
+    EXPECT_GT(f.half_y_m, 0.0) << f.model;
+  }
+  FootprintCache cache = study.footprints;
+  for (const Condition& condition : study.conditions) {
+    for (const std::string& target : study.targets) {
+      const WorldGenerator shared(condition.worlds, target, &cache);
+      const WorldGenerator own(condition.worlds, target);
+      EXPECT_EQ(WorldText(shared.Make(7).world), WorldText(own.Make(7).world))
+          << condition.name << ", " << target;
+    }
+  }
+  EXPECT_EQ(cache.size(), 1u) << "nothing measured again";
+}
+
 }  // namespace
 }  // namespace cogrec::study
