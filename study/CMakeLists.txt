@@ -8,6 +8,7 @@ add_library(cogrec_study_report
   report_input.cc
   report_summary.cc
   statistics.cc
+  trials_file.cc
 )
 target_include_directories(cogrec_study_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec_study_report PUBLIC cogrec_core PRIVATE nlohmann_json::nlohmann_json)
@@ -25,4 +26,4 @@ add_library(cogrec_study
 target_include_directories(cogrec_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec_study
   PUBLIC cogrec_errand cogrec_sim cogrec_search nlohmann_json::nlohmann_json
-  PRIVATE cogrec_training)
+  PRIVATE cogrec_training cogrec_study_report)

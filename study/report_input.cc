@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.h"
+#include "study/trials_file.h"
 
 namespace cogrec::study {
 namespace {
@@ -224,27 +225,11 @@ StudyInfo ReadStudyInfo(const std::string& path) {
 }
 
 TrialsFile ReadTrials(const std::string& path, const StudyInfo& study) {
-  const std::string text = ReadWholeFile(path);
+  const TrialLines lines = ParseTrialLines(ReadWholeFile(path), path);
   TrialsFile file;
-  std::map<int, int> line_of_trial;
-  std::size_t begin = 0;
-  for (int line = 1; begin < text.size(); ++line) {
-    const std::size_t end = text.find('\n', begin);
-    // A last line without its newline is a write cut short: the runner rewrites it on --resume.
-    if (end == std::string::npos) {
-      file.partial_last_line = true;
-      break;
-    }
-    const std::string where = path + ":" + std::to_string(line);
-    TrialRecord record = ParseTrial(ParseObject(text.substr(begin, end - begin), where), where,
-                                    study);
-    const auto [it, fresh] = line_of_trial.emplace(record.trial, line);
-    if (!fresh) {
-      throw InputError(where + ": trial " + std::to_string(record.trial) +
-                       " appears again (first at line " + std::to_string(it->second) + ")");
-    }
-    file.trials.push_back(std::move(record));
-    begin = end + 1;
+  file.partial_last_line = lines.partial_last_line;
+  for (const TrialLine& line : lines.lines) {
+    file.trials.push_back(ParseTrial(line.trial, path + ":" + std::to_string(line.line), study));
   }
   std::sort(file.trials.begin(), file.trials.end(),
             [](const TrialRecord& a, const TrialRecord& b) { return a.trial < b.trial; });

@@ -23,6 +23,7 @@
 #include "core/input_error.h"
 #include "recognition/feature_models.h"
 #include "study/trial_runner.h"
+#include "study/trials_file.h"
 
 namespace cogrec::study {
 namespace {
@@ -256,29 +257,9 @@ std::vector<nlohmann::json> ReadTrialLines(const std::string& dir, bool repair) 
   const fs::path path = fs::path(dir) / kTrialsFile;
   std::vector<nlohmann::json> trials;
   if (!fs::exists(path)) return trials;
-  const std::string text = ReadText(path);
-  const std::size_t complete = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-  if (repair && complete < text.size()) fs::resize_file(path, complete);
-  std::set<long long> seen;
-  std::istringstream lines(text.substr(0, complete));
-  int number = 0;
-  for (std::string line; std::getline(lines, line);) {
-    ++number;
-    const std::string where = path.string() + ": line " + std::to_string(number);
-    nlohmann::json trial;
-    try {
-      trial = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(where + ": not JSON (" + e.what() + ")");
-    }
-    if (!trial.is_object() || !trial.contains("trial") || !trial["trial"].is_number_integer()) {
-      throw InputError(where + ": not a trial (a JSON object with an integer \"trial\")");
-    }
-    if (!seen.insert(trial["trial"].get<long long>()).second) {
-      throw InputError(where + ": trial " + trial["trial"].dump() + " appears twice");
-    }
-    trials.push_back(std::move(trial));
-  }
+  TrialLines file = ParseTrialLines(ReadText(path), path.string());
+  if (repair && file.partial_last_line) fs::resize_file(path, file.complete_size);
+  for (TrialLine& line : file.lines) trials.push_back(std::move(line.trial));
   return trials;
 }
 
