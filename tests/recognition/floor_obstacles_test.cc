@@ -4,11 +4,35 @@
 
 #include <gtest/gtest.h>
 
+#include "core/input_error.h"
+
 #include "sim/furniture.h"
 #include "sim/test_bench.h"
 
 namespace cogrec::recognition {
 namespace {
+
+TEST(FloorObstacles, ParamsOutOfRangeNameTheFieldAndAreRefused) {
+  std::string error;
+  EXPECT_TRUE(FloorObstacleParams{}.IsValid(&error)) << error;
+  FloorObstacleParams p;
+  p.cell_size_m = 0.0;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_EQ(error, "cell_size_m: must be a positive number of metres, got 0");
+  EXPECT_THROW(FindFloorObstacles(OrganizedCloud{}, RigidTransform::Identity(), p), InputError);
+  p = {};
+  p.max_height_m = p.min_height_m;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_EQ(error.rfind("max_height_m: must be greater than min_height_m", 0), 0u) << error;
+  p = {};
+  p.min_height_m = -0.1;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_EQ(error, "min_height_m: must be 0 or more, got -0.1");
+  p = {};
+  p.min_points_per_cell = 0;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_EQ(error, "min_points_per_cell: must be at least 1, got 0");
+}
 
 TEST(FloorObstacles, TableLegsAreObstaclesAndTheFreeFloorIsNot) {
   sim::TestBench bench(sim::LoadWorldConfig(std::string(COGREC_SOURCE_DIR) +
