@@ -32,38 +32,47 @@ struct Flags {
   std::string out;
 };
 
-class CommandOptionsTest : public ::testing::Test {
- protected:
-  CommandOptionsTest() : options_(&app_) {
-    options_.List("--bins", &flags_.params.bins_m, "Bins [m]").ShowDefault().Sets("FakeParams.bins_m");
-    options_.Value("--bin", &flags_.params.bin, "A bin").Sets("FakeParams.bin");
-    options_.Value("--azimuths", &flags_.azimuths, "Azimuths").ShowDefault().AtLeast(1);
-    options_.Value("--posterior", &flags_.posterior, "Posterior").InRange(0.0, 1.0);
-    options_.Value("--pan", &flags_.pan_deg, "Pan [deg]").InRange(-90.0, 90.0);
-    options_.GlContext(&flags_.context);
-    options_.Value("--out", &flags_.out, "Output").Required();
+// A command with one option of each kind, declared afresh for each parse.
+struct Command {
+  Command() : options(&app) {
+    options.List("--bins", &flags.params.bins_m, "Bins [m]").ShowDefault().Sets("FakeParams.bins_m");
+    options.Value("--bin", &flags.params.bin, "A bin").Sets("FakeParams.bin");
+    options.Value("--azimuths", &flags.azimuths, "Azimuths").ShowDefault().AtLeast(1);
+    options.Value("--posterior", &flags.posterior, "Posterior").InRange(0.0, 1.0);
+    options.Value("--pan", &flags.pan_deg, "Pan [deg]").InRange(-90.0, 90.0);
+    options.GlContext(&flags.context);
+    options.Value("--out", &flags.out, "Output").Required();
   }
 
   // The message Check() and CheckParams() throw for `args`, or "" when they pass.
   std::string ErrorOf(std::vector<std::string> args) {
     std::reverse(args.begin(), args.end());
-    app_.parse(args);
+    app.parse(args);
     try {
-      options_.Check();
-      options_.CheckParams(flags_.params);
+      options.Check();
+      options.CheckParams(flags.params);
     } catch (const InputError& e) {
       return e.what();
     }
     return "";
   }
 
-  CLI::App app_{"test"};
-  Flags flags_;
-  CommandOptions options_;
+  CLI::App app{"test"};
+  Flags flags;
+  CommandOptions options;
+};
+
+class CommandOptionsTest : public ::testing::Test {
+ protected:
+  std::string ErrorOf(std::vector<std::string> args) { return Command().ErrorOf(std::move(args)); }
+
+  Command command_;
+  CLI::App& app_ = command_.app;
+  Flags& flags_ = command_.flags;
 };
 
 TEST_F(CommandOptionsTest, GoodValuesReachTheirTargets) {
-  EXPECT_EQ(ErrorOf({"--bins", "0.5,1.5,2.5", "--azimuths", "7", "--context", "egl", "--pan",
+  EXPECT_EQ(command_.ErrorOf({"--bins", "0.5,1.5,2.5", "--azimuths", "7", "--context", "egl", "--pan",
                      "-20", "--out", "x"}),
             "");
   EXPECT_EQ(flags_.params.bins_m, (std::vector<double>{0.5, 1.5, 2.5}));
