@@ -22,3 +22,5 @@ add_dependencies(bad_input_test cogrec)
 cogrec_add_test(NAME evaluate_segmentation_cli_test SOURCES evaluate_segmentation_cli_test.cc
   LIBS cogrec_sim nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
 add_dependencies(evaluate_segmentation_cli_test cogrec)
+cogrec_add_test(NAME command_options_test SOURCES command_options_test.cc
+  LIBS cogrec_command_options)
