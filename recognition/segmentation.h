@@ -16,7 +16,12 @@ namespace cogrec::recognition {
 // a sharp change of colour.
 struct SegmentationParams {
   // Neighbouring cells whose normals fold concavely by more than this are a boundary [rad].
-  double max_concave_angle_rad = 25.0 * 3.14159265358979 / 180.0;
+  // Two objects side by side fold by 15 to 25 degrees a cell pair where they touch. Chosen on all
+  // 53 mOSD scenes and rendered clutter (seeds 3 and 5): 25 deg (the former value, set on 15
+  // mOSD scenes) finds 171 of 189 mOSD objects, 20 deg 172 to 174, 12.6 to 17.2 deg 177; the
+  // touching pairs of seed 5 84 at 25 deg, 90 at 17.2, 91 at 14.9 of 112 (docs/recognition.md,
+  // "Clutter"). 17 deg, the top of the flat range, leaves one object's own concavities the most.
+  double max_concave_angle_rad = 17.0 * 3.14159265358979 / 180.0;
   // A cell whose cells k apart rise off its tangent plane toward the camera by more than this
   // on average lies in a concave crease, where one object stands on or against another; it and
   // its neighbours join no segment directly but by the small-piece merge below. Catches creases

@@ -149,8 +149,8 @@ std::vector<std::vector<int>> FrontEndSegments(const OrganizedCloud& cloud) {
 }
 
 // Every scene in ../shared/data/mOSD (the 45 learn scenes, the mixed and complex test scenes), per
-// category. The learn set is held to issue 12's bar (0.92); the test categories, short of its 0.85,
-// are held at what they reach (mixed 26 of 31, complex 39 of 46), so that they cannot slip back.
+// category, held to issue 12's bar: recall 0.92 on the learn set and 0.85 on each test category
+// (with the concave fold at 17 degrees: learn 107 of 112, mixed 30 of 31, complex 40 of 46).
 TEST(Mosd, RecallPerCategoryOverEveryScene) {
   SKIP_WITHOUT_MOSD();
   std::map<std::string, SegmentationScore> by_category;
@@ -174,8 +174,8 @@ TEST(Mosd, RecallPerCategoryOverEveryScene) {
   EXPECT_GE(learn.Recall(), 0.92);
   ASSERT_EQ(by_category.count("mixed"), 1u);
   ASSERT_EQ(by_category.count("complex"), 1u);
-  EXPECT_GE(by_category["mixed"].found, 26);
-  EXPECT_GE(by_category["complex"].found, 39);
+  EXPECT_GE(by_category["mixed"].Recall(), 0.85);
+  EXPECT_GE(by_category["complex"].Recall(), 0.85);
 }
 
 // test55 (14 objects, heavy clutter): the objects cut the visible table into pieces, and the
