@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "core/input_error.h"
+#include "core/robot_backend.h"
 #include "sim/gl/gl_context.h"
 
 int main(int argc, char** argv) {
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
     for (auto* sub : app.get_subcommands()) return actions.at(sub)();
   } catch (const cogrec::InputError& e) {
     std::fprintf(stderr, "cogrec: %s\n", e.what());
+    return 1;
+  } catch (const cogrec::RobotError& e) {
+    std::fprintf(stderr, "cogrec: the robot failed: %s\n", e.what());
     return 1;
   } catch (const cogrec::sim::GlContextError& e) {
     std::fprintf(stderr, "cogrec: the GL context could not start: %s\n", e.what());

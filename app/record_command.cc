@@ -68,6 +68,10 @@ int RunRecord(const RecordFlags& flags) {
   options.models_path = flags.models;
   options.progress = !flags.quiet;
   const errand::Scenario scenario = errand::LoadScenario(flags.scenario);
+  if (scenario.backend != errand::Scenario::Backend::kSim) {
+    throw InputError(flags.scenario + ": backend: hw: cogrec record records the bench's "
+                     "frames; run a scenario for the real robot with cogrec run");
+  }
   std::size_t looks = 0;
   WriteAtomically(dir, OutputKind::kDirectory, [&](const fs::path& staging) {
     hw::FakenectDumpWriter writer(staging);
@@ -81,9 +85,13 @@ int RunRecord(const RecordFlags& flags) {
       // Gravity in the depth optical frame, as the accelerometer of a Kinect at rest reads it.
       const Eigen::Vector3d gravity_D =
           frame.X_WD.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -hw::kStandardGravity);
-      // Host time [s] paces the replay; the device timestamp is the bench's time in [us].
-      const double time_s = 1.0 + frame.timestamp_s;
-      const auto timestamp = static_cast<std::uint32_t>(std::lround(frame.timestamp_s * 1e6));
+      // Host time [s] paces the replay: the looks one Kinect frame apart, as the sensor
+      // streams (the robot's motions between them are not replayed); the device timestamp is
+      // that time in [us].
+      const double frame_time_s =
+          static_cast<double>(frames.size()) / scenario.world.kinect.frame_rate_hz;
+      const double time_s = 1.0 + frame_time_s;
+      const auto timestamp = static_cast<std::uint32_t>(std::lround(frame_time_s * 1e6));
       const hw::FakenectDumpWriter::FrameFiles files =
           writer.Append(time_s, timestamp, frame.raw_disparity, frame.rgb, gravity_D);
       frames.push_back({{"pose", look.step.pose},

@@ -40,6 +40,17 @@ BasePose2d ParseRobotPose(const std::string& text) {
   return {values[0], values[1], values[2] * kDegToRad};
 }
 
+// A joint angle from a flag (or the world's start pose) within the joint's limits [rad].
+void CheckJointFlag(const char* flag, double angle_rad, double min_rad, double max_rad,
+                    const char* joint, const std::string& urdf_path) {
+  if (angle_rad >= min_rad - 1e-9 && angle_rad <= max_rad + 1e-9) return;
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "%s: %s %.1f deg is outside the %s joint's limits [%.1f, %.1f] deg of ", flag,
+                joint, angle_rad / kDegToRad, joint, min_rad / kDegToRad, max_rad / kDegToRad);
+  throw InputError(text + urdf_path);
+}
+
 int RunRender(const RenderFlags& flags) {
   const sim::GlContextKind context = sim::ParseGlContextKind(flags.context, "--context");
   std::optional<BasePose2d> start;
@@ -52,9 +63,17 @@ int RunRender(const RenderFlags& flags) {
   if (flags.ideal) options.ideal = true;
   sim::TestBench bench(world, options);
   sim::SimBackend robot(&bench, start);
-  robot.SetPanTilt(flags.pan_deg ? *flags.pan_deg * kDegToRad : world.robot.start_pan_rad,
-                   flags.tilt_deg ? *flags.tilt_deg * kDegToRad : world.robot.start_tilt_rad);
-  const RgbdFrame frame = robot.Capture();
+  const double pan_rad = flags.pan_deg ? *flags.pan_deg * kDegToRad : world.robot.start_pan_rad;
+  const double tilt_rad =
+      flags.tilt_deg ? *flags.tilt_deg * kDegToRad : world.robot.start_tilt_rad;
+  // The backend takes only angles within the head's limits: flags outside are input errors.
+  const HeadLimits limits = robot.head_limits();
+  CheckJointFlag("--pan", pan_rad, limits.pan_min_rad, limits.pan_max_rad, "pan",
+                 bench.robot().urdf_path());
+  CheckJointFlag("--tilt", tilt_rad, limits.tilt_min_rad, limits.tilt_max_rad, "tilt",
+                 bench.robot().urdf_path());
+  robot.SetPanTilt(pan_rad, tilt_rad);
+  const RgbdFrame frame = robot.Capture().frame;
 
   nlohmann::json metadata;
   metadata["world"] = world.file;

@@ -44,6 +44,13 @@ int RunRun(const RunFlags& flags) {
   }
   std::printf("report: %s/report.md (result.json, pictures); %.2f s\n", flags.out.c_str(),
               outcome.wall_time_s);
+  // A robot that failed (camera, transforms) ended the run early: the report holds the looks
+  // so far, the exit status says it did not complete.
+  if (r.status == search::PlanStatus::kCameraFailed ||
+      r.status == search::PlanStatus::kRobotFailed) {
+    std::fprintf(stderr, "cogrec run: the robot failed: %s\n", r.message.c_str());
+    return 1;
+  }
   return 0;
 }
 
@@ -72,8 +79,9 @@ Action AddRunCommand(CLI::App* run) {
       "confirmation threshold or the budget or the belief runs out. One progress line per pose "
       "on stderr. Writes DIR/result.json, DIR/report.md, DIR/trajectory.png and per pose "
       "DIR/pose_NN_rgb.png (segments, target candidate), _depth.png and _map.png (belief, "
-      "occluded area, objects, field of view). Exit status 0 when the run completed, found or "
-      "not.");
+      "occluded area, objects, field of view). With `backend: hw` the scenario runs on the real "
+      "robot (docs/hardware.md). Exit status 0 when the run completed, found or not; 1 when the "
+      "robot failed (camera, transforms), with the report of the looks so far.");
   return [flags] { return RunRun(*flags); };
 }
 

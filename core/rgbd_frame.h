@@ -25,7 +25,11 @@ struct RgbdFrame {
   // The RGB optical frame C and the depth optical frame D in the world W.
   RigidTransform X_WC = RigidTransform::Identity();
   RigidTransform X_WD = RigidTransform::Identity();
-  double timestamp_s = 0.0;
+  // When each image was taken [s], on the clock of whoever delivers the frame (the bench's
+  // simulated time, ROS time on the robot, the host's steady clock from libfreenect). X_WC and
+  // X_WD are the camera poses at these times.
+  double rgb_time_s = 0.0;
+  double depth_time_s = 0.0;
 
   static constexpr std::uint16_t kNoDisparity = 2047;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/input_error.h"
 #include "recognition/cloud_io.h"
@@ -15,15 +16,6 @@ using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-const char* ToString(MoveResult::Status status) {
-  switch (status) {
-    case MoveResult::Status::kReached: return "reached";
-    case MoveResult::Status::kCollision: return "collision";
-    case MoveResult::Status::kFailed: return "failed";
-  }
-  return "?";
 }
 
 // Carries each physical object's posteriors from look to look and writes the fused target
@@ -78,7 +70,7 @@ class FusedPosteriors {
   int target_ = -1;
 };
 
-// The planned path as the points where it turns, then the goal; the start cell is left out.
+// The planned path as the points where it turns; the start cell and the goal are left out.
 std::vector<Eigen::Vector2d> Corners(const search::OccupancyGrid2d& grid,
                                      const search::PlanResult& plan) {
   std::vector<Eigen::Vector2d> corners;
@@ -89,9 +81,161 @@ std::vector<Eigen::Vector2d> Corners(const search::OccupancyGrid2d& grid,
     const Eigen::Vector2d u = b - a, v = c - b;
     if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-9) corners.push_back(b);
   }
-  corners.push_back({plan.action.base.x_m, plan.action.base.y_m});
   return corners;
 }
+
+// One errand: the search, the fused posteriors and the result so far, a look and a move at a time.
+class ErrandRun {
+ public:
+  ErrandRun(RobotBackend& robot, const recognition::Recognizer& recognizer,
+            const ErrandInputs& inputs, const ErrandParams& params, const LookObserver& observer,
+            ErrandResult* result)
+      : robot_(robot), recognizer_(recognizer), inputs_(inputs), params_(params),
+        observer_(observer), result_(*result),
+        search_(inputs.world, inputs.target, inputs.camera, inputs.detection, inputs.search,
+                robot.base_pose()),
+        fusion_(recognizer, params) {}
+
+  void Run() {
+    if (search_.status() != search::PlanStatus::kPoseFound) {
+      result_.status = search_.status();
+      result_.message = search_.message();
+      return;
+    }
+    // The first look: from where the robot stands, the head aimed at the search space's centre.
+    search::Action action;
+    action.base = robot_.base_pose();
+    action.algorithm = inputs_.search.algorithm;
+    search::AimAt(inputs_.camera, action.base, search_.space().Center(), &action.pan_rad,
+                  &action.tilt_rad);
+    next_.motion = "start";
+    for (;;) {
+      if (!Look(action)) return;
+      if (search_.status() == search::PlanStatus::kTargetConfirmed) {
+        result_.found = true;
+        result_.estimate_W = result_.steps.back().target_estimate_W;
+        break;
+      }
+      const std::optional<search::Action> next = MoveToNextPose();
+      if (!next) break;
+      action = *next;
+    }
+    if (result_.status != search::PlanStatus::kBaseFailed) {
+      result_.status = search_.status();
+      result_.message = search_.message();
+    }
+  }
+
+ private:
+  // Points the head, captures, recognises and updates the search; false when the camera failed.
+  bool Look(const search::Action& action) {
+    ErrandStep step = next_;
+    next_ = ErrandStep{};
+    step.pose = static_cast<int>(result_.steps.size()) + 1;
+    const HeadResult head =
+        robot_.SetPanTilt(action.pan_rad, action.tilt_rad, params_.head_timeout_s);
+    if (head.status != HeadResult::Status::kReached) step.head = head.message;
+    step.base = robot_.base_pose();
+    step.pan_rad = head.pan_rad;
+    step.tilt_rad = head.tilt_rad;
+
+    auto start = Clock::now();
+    const std::optional<RgbdFrame> frame = CaptureFrame();
+    if (!frame) return false;
+    step.capture_ms = MsSince(start);
+    step.robot_time_s = frame->rgb_time_s;
+    step.X_WC = frame->X_WC;
+    step.utility = search_.UtilityOf(frame->X_WC);
+
+    start = Clock::now();
+    recognition::RecognitionResult recognition = recognizer_.Recognize(
+        recognition::CloudFromFrame(*frame), frame->X_WC, frame->rgb_intrinsics);
+    const int best = fusion_.Fuse(&recognition);
+    step.recognition_ms = MsSince(start);
+    step.objects = static_cast<int>(recognition.objects.size());
+    step.boundary_cells =
+        static_cast<int>(recognition.observation.occlusion_boundary_cells_W.size());
+    if (best >= 0) {
+      const ObservedObject& candidate = recognition.observation.objects[best];
+      step.target_posterior = candidate.target_posterior;
+      step.target_object = candidate.id;
+      step.target_estimate_W = candidate.center_W;
+    }
+
+    const search::LookSummary summary = search_.Update(action, recognition.observation);
+    step.occluded_cells = static_cast<int>(summary.occluded_in_view.size());
+    step.remaining_mass = search_.remaining_mass();
+    result_.steps.push_back(step);
+    if (observer_) observer_({result_.steps.back(), *frame, recognition, search_, summary});
+    return true;
+  }
+
+  // A frame newer than the last motion; dropped ones retried. None when the camera failed (the
+  // result then says why).
+  std::optional<RgbdFrame> CaptureFrame() {
+    CaptureResult capture;
+    for (int attempt = 0; attempt <= params_.max_capture_retries; ++attempt) {
+      capture = robot_.Capture();
+      if (capture.status == CaptureResult::Status::kOk) return std::move(capture.frame);
+      if (capture.status != CaptureResult::Status::kDropped) break;
+    }
+    result_.status = search::PlanStatus::kCameraFailed;
+    result_.message = std::string("camera: ") + ToString(capture.status) + ": " + capture.message;
+    return std::nullopt;
+  }
+
+  // Plans and drives to the next pose; a goal that fails leaves its pose out and the search
+  // takes the next best one from where the base stopped. None when the search or the base ends
+  // the run.
+  std::optional<search::Action> MoveToNextPose() {
+    auto start = Clock::now();
+    search::PlanResult plan = search_.PlanNextPose();
+    next_.planning_ms = MsSince(start);
+    std::string failed;  // the goals that failed on the way to this pose
+    while (plan.status == search::PlanStatus::kPoseFound) {
+      MoveGoal goal;
+      goal.pose = plan.action.base;
+      goal.via_xy_W = Corners(search_.grid(), plan);
+      goal.timeout_s = params_.move_timeout_s;
+      const MoveResult move = robot_.MoveBase(goal);
+      next_.travel_m += move.travel_m;
+      next_.motion_s += move.duration_s;
+      next_.path_xy_W.insert(next_.path_xy_W.end(), move.stops_xy_W.begin(),
+                             move.stops_xy_W.end());
+      result_.path_length_m += move.travel_m;
+      search_.SetRobotPose(robot_.base_pose());
+      if (move.status == MoveResult::Status::kSucceeded) {
+        next_.motion = failed.empty() ? "reached" : "reached after " + failed;
+        return plan.action;
+      }
+      failed += std::string(failed.empty() ? "" : "; ") + "a goal " + ToString(move.status) +
+                " (" + move.message + ")";
+      if (++motion_failures_ >= params_.max_motion_failures) {
+        result_.status = search::PlanStatus::kBaseFailed;
+        result_.message = "the base failed to move " + std::to_string(motion_failures_) +
+                          " times; last: " + ToString(move.status) + ": " + move.message;
+        return std::nullopt;
+      }
+      search_.ExcludeStanding(plan.action);
+      start = Clock::now();
+      plan = search_.PlanNextPose();
+      next_.planning_ms += MsSince(start);
+    }
+    return std::nullopt;
+  }
+
+  RobotBackend& robot_;
+  const recognition::Recognizer& recognizer_;
+  const ErrandInputs& inputs_;
+  const ErrandParams& params_;
+  const LookObserver& observer_;
+  ErrandResult& result_;
+  search::ObjectSearch search_;
+  FusedPosteriors fusion_;
+  // What the next look's step knows before it is taken: how the base got there.
+  ErrandStep next_;
+  int motion_failures_ = 0;
+};
 
 }  // namespace
 
@@ -102,6 +246,14 @@ bool ErrandParams::IsValid(std::string* error) const {
   }
   if (max_motion_failures < 1) {
     *error = "max_motion_failures: must be at least 1";
+    return false;
+  }
+  if (!(move_timeout_s > 0.0) || !(head_timeout_s > 0.0)) {
+    *error = "move_timeout_s, head_timeout_s: must be positive";
+    return false;
+  }
+  if (max_capture_retries < 0) {
+    *error = "max_capture_retries: must be zero or positive";
     return false;
   }
   return tracker.IsValid(error);
@@ -117,115 +269,14 @@ ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recog
                      "' as its target");
   }
   ErrandResult result;
-  search::ObjectSearch search(inputs.world, inputs.target, inputs.camera, inputs.detection,
-                              inputs.search, robot.base_pose());
-  if (search.status() != search::PlanStatus::kPoseFound) {
-    result.status = search.status();
-    result.message = search.message();
-    return result;
+  try {
+    ErrandRun(robot, recognizer, inputs, params, observer, &result).Run();
+  } catch (const RobotError& e) {
+    result.found = false;
+    result.estimate_W.reset();
+    result.status = search::PlanStatus::kRobotFailed;
+    result.message = e.what();
   }
-  FusedPosteriors fusion(recognizer, params);
-
-  // The first look: from where the robot stands, the head aimed at the search space's centre.
-  search::Action action;
-  action.base = robot.base_pose();
-  action.algorithm = inputs.search.algorithm;
-  search::AimAt(inputs.camera, action.base, search.space().Center(), &action.pan_rad,
-                &action.tilt_rad);
-  std::string motion = "start";
-  double travel_m = 0.0, planning_ms = 0.0;
-  std::vector<Eigen::Vector2d> path_xy_W;
-  int motion_failures = 0;
-  for (;;) {
-    ErrandStep step;
-    step.pose = static_cast<int>(result.steps.size()) + 1;
-    step.motion = motion;
-    step.travel_m = travel_m;
-    step.path_xy_W = path_xy_W;
-    step.planning_ms = planning_ms;
-    robot.SetPanTilt(action.pan_rad, action.tilt_rad);
-    step.base = robot.base_pose();
-    step.pan_rad = action.pan_rad;
-    step.tilt_rad = action.tilt_rad;
-
-    auto start = Clock::now();
-    const RgbdFrame frame = robot.Capture();
-    step.capture_ms = MsSince(start);
-    step.X_WC = frame.X_WC;
-    step.utility = search.UtilityOf(frame.X_WC);
-
-    start = Clock::now();
-    recognition::RecognitionResult recognition =
-        recognizer.Recognize(recognition::CloudFromFrame(frame), frame.X_WC, frame.rgb_intrinsics);
-    const int best = fusion.Fuse(&recognition);
-    step.recognition_ms = MsSince(start);
-    step.objects = static_cast<int>(recognition.objects.size());
-    step.boundary_cells = static_cast<int>(recognition.observation.occlusion_boundary_cells_W.size());
-    if (best >= 0) {
-      const ObservedObject& candidate = recognition.observation.objects[best];
-      step.target_posterior = candidate.target_posterior;
-      step.target_object = candidate.id;
-      step.target_estimate_W = candidate.center_W;
-    }
-
-    const search::LookSummary summary = search.Update(action, recognition.observation);
-    step.occluded_cells = static_cast<int>(summary.occluded_in_view.size());
-    step.remaining_mass = search.remaining_mass();
-    result.steps.push_back(step);
-    if (observer) observer({result.steps.back(), frame, recognition, search, summary});
-
-    if (search.status() == search::PlanStatus::kTargetConfirmed) {
-      result.found = true;
-      result.estimate_W = step.target_estimate_W;
-      break;
-    }
-    start = Clock::now();
-    search::PlanResult plan = search.PlanNextPose();
-    planning_ms = MsSince(start);
-    // Drive the planned path's waypoints, then turn to the pose; a blocked way is reported and
-    // the search plans again from where the base stopped.
-    travel_m = 0.0;
-    path_xy_W.clear();
-    motion.clear();
-    while (plan.status == search::PlanStatus::kPoseFound && motion.empty()) {
-      const std::vector<Eigen::Vector2d> waypoints = Corners(search.grid(), plan);
-      MoveResult move;
-      move.status = MoveResult::Status::kReached;
-      for (std::size_t w = 0; w < waypoints.size() && move.status == MoveResult::Status::kReached;
-           ++w) {
-        const BasePose2d from = robot.base_pose();
-        BasePose2d goal = plan.action.base;
-        if (w + 1 < waypoints.size()) {
-          goal.x_m = waypoints[w].x();
-          goal.y_m = waypoints[w].y();
-          goal.yaw_rad = from.yaw_rad;
-        }
-        move = robot.MoveBase(goal);
-        travel_m += std::hypot(move.final_pose.x_m - from.x_m, move.final_pose.y_m - from.y_m);
-        path_xy_W.emplace_back(move.final_pose.x_m, move.final_pose.y_m);
-      }
-      search.SetRobotPose(robot.base_pose());
-      if (move.status == MoveResult::Status::kReached) {
-        motion = ToString(move.status);
-        break;
-      }
-      if (++motion_failures >= params.max_motion_failures) {
-        result.status = search::PlanStatus::kBaseFailed;
-        result.message = "the base failed to move " + std::to_string(motion_failures) +
-                         " times; last: " + move.message;
-        result.path_length_m += travel_m;
-        return result;
-      }
-      start = Clock::now();
-      plan = search.PlanNextPose();
-      planning_ms += MsSince(start);
-    }
-    result.path_length_m += travel_m;
-    if (plan.status != search::PlanStatus::kPoseFound) break;
-    action = plan.action;
-  }
-  result.status = search.status();
-  result.message = search.message();
   return result;
 }
 

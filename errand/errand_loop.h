@@ -37,8 +37,14 @@ struct ErrandParams {
   double candidate_min_posterior = 0.05;
   // Carrying each physical object's posterior from look to look (paper section 2.3).
   recognition::CandidateTrackerParams tracker;
-  // Base motions that may fail (a collision on the way) before the run ends.
+  // Base motions that may fail (aborted, rejected, preempted or timed out) before the run ends;
+  // after each the search leaves that pose out and takes the next best one.
   int max_motion_failures = 3;
+  // A base goal is cancelled after this long, the head given this long to settle [s].
+  double move_timeout_s = 120.0;
+  double head_timeout_s = 10.0;
+  // Dropped frames retried per look before the run ends with the camera failed.
+  int max_capture_retries = 2;
 
   bool IsValid(std::string* error) const;
 };
@@ -47,8 +53,12 @@ struct ErrandParams {
 struct ErrandStep {
   int pose = 0;  // 1 for the start pose
   BasePose2d base;
+  // The head as it reported after settling.
   double pan_rad = 0.0;
   double tilt_rad = 0.0;
+  std::string head = "reached";  // or why it did not reach the command
+  // When the look's images were taken, on the robot's clock [s].
+  double robot_time_s = 0.0;
   RigidTransform X_WC = RigidTransform::Identity();  // the camera as the frame reports it
   // u(s) = sum p(c) d(c, s) of this look before it was taken.
   double utility = 0.0;
@@ -65,12 +75,14 @@ struct ErrandStep {
   // Where the base stopped after each straight motion on the way here (x, y in W [m]).
   std::vector<Eigen::Vector2d> path_xy_W;
   std::string motion;           // "start", "reached" or why the base stopped short
+  double motion_s = 0.0;        // the robot's time driving here [s]
   double capture_ms = 0.0, recognition_ms = 0.0, planning_ms = 0.0;
 };
 
 struct ErrandResult {
   bool found = false;
-  // kTargetConfirmed when found; otherwise why the search ended (budget, mass, no pose, ...).
+  // kTargetConfirmed when found; otherwise why the search ended (budget, mass, no pose, ...) or
+  // the robot failed (kBaseFailed, kCameraFailed, kRobotFailed), with the steps so far.
   search::PlanStatus status = search::PlanStatus::kPoseFound;
   std::string message;
   std::optional<Eigen::Vector3d> estimate_W;  // the confirmed target's box centre
@@ -91,7 +103,9 @@ using LookObserver = std::function<void(const LookRecord&)>;
 // Runs one errand from the robot's current base pose: the first look aims the head at the centre
 // of the search space; later poses are the planner's. Stops when a candidate's fused posterior
 // reaches inputs.search.stop.confirmation_threshold, or when the search ends otherwise (budget,
-// remaining probability, no reachable pose) or the base fails to move max_motion_failures times.
+// remaining probability, no reachable pose), the base fails to move max_motion_failures times,
+// the camera delivers no frame (timeout, device lost, too many dropped frames) or the robot
+// throws RobotError; a failed robot is the result's status, the steps so far kept.
 // `recognizer` must have models and inputs.target.name as its target. Throws InputError for
 // invalid params or a recognizer without the target.
 ErrandResult RunErrand(RobotBackend& robot, const recognition::Recognizer& recognizer,

@@ -11,6 +11,26 @@ namespace cogrec::errand {
 std::string DefaultDetectionModelPath() { return COGREC_DEFAULT_DETECTION_MODEL; }
 std::string DefaultObjectModelsPath() { return COGREC_DEFAULT_OBJECT_MODELS; }
 
+namespace {
+
+// `backend` and the `hw:` block that goes with `backend: hw` alone.
+void ReadBackend(const YamlReader& top, Scenario* scenario) {
+  const bool hw = top.Choice("backend", {"sim", "hw"}, "sim") == "hw";
+  if (!hw) {
+    if (top.Has("hw")) top.Fail("hw", "only with backend: hw (this scenario runs on the sim)");
+    return;
+  }
+  if (!hw::HwBackendBuilt()) {
+    top.Fail("backend", "hw needs the ROS 1 backend, which this build does not have (ROS 1 was "
+                        "not found when it was configured; install it with scripts/install-deps "
+                        "and configure again)");
+  }
+  scenario->backend = Scenario::Backend::kHw;
+  scenario->hw = hw::ReadHwBackendParams(top.OptionalMap("hw"));
+}
+
+}  // namespace
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader top = YamlReader::LoadFile(path);
   Scenario scenario;
@@ -36,6 +56,7 @@ Scenario LoadScenario(const std::string& path) {
   recognition.Finish();
   std::string error;
   if (!r.IsValid(&error)) top.Fail("recognition", error);
+  ReadBackend(top, &scenario);
   top.Finish();
 
   // The target must be an object the bench and the recognizer know.

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "hw/hw_params.h"
 #include "recognition/recognizer.h"
 #include "search/search_params.h"
 #include "sim/world_config.h"
@@ -20,6 +22,11 @@ struct Scenario {
   search::SearchParams search;  // planner, its params and the stop rules (max_poses = budget)
   recognition::RecognizerParams recognition;
   std::string detection_model_path;  // the search's detection table d(c, s)
+  // `backend: sim` (the test bench) or `hw` (the real robot, with the `hw:` block). The world
+  // file is the robot's map either way: its room, tables and the robot's URDF.
+  enum class Backend { kSim, kHw };
+  Backend backend = Backend::kSim;
+  std::optional<hw::HwBackendParams> hw;
 };
 
 // The detection table a scenario uses when it names none: the provisional one of this source
@@ -30,7 +37,8 @@ std::string DefaultObjectModelsPath();
 
 // Loads and validates a scenario and the world it names. Throws InputError naming the file, the
 // key and the rule (unknown key, unknown target or planner, missing world file, ...) before
-// anything is simulated or rendered.
+// anything is simulated or rendered. `backend: hw` on a build without the ROS 1 backend is such
+// an error.
 Scenario LoadScenario(const std::string& path);
 
 }  // namespace cogrec::errand

@@ -16,6 +16,7 @@
 #include "errand/pictures.h"
 #include "errand/target_in_view.h"
 #include "frame_io/preview.h"
+#include "hw/hw_backend.h"
 #include "search/detection_model.h"
 #include "sim/sim_backend.h"
 #include "sim/test_bench.h"
@@ -58,7 +59,10 @@ nlohmann::json StepJson(const ErrandStep& step, const std::optional<TargetInView
           {"pan_deg", step.pan_rad * kDeg},
           {"tilt_deg", step.tilt_rad * kDeg},
           {"camera_W", Vec(step.X_WC.translation())},
+          {"head", step.head},
+          {"robot_time_s", step.robot_time_s},
           {"motion", step.motion},
+          {"motion_s", step.motion_s},
           {"travel_m", step.travel_m},
           {"path_m", path},
           {"utility", step.utility},
@@ -189,6 +193,35 @@ std::optional<TargetInView> EvaluateLook(const LookRecord& look, const LabelName
                               look.step.target_object);
 }
 
+// The robot a run drives: the test bench and its simulated robot, or the real one through the
+// scenario's hw block (no bench, so no ground truth).
+struct RunRobot {
+  RunRobot(const Scenario& scenario, const RunOptions& options, unsigned seed) {
+    if (scenario.backend == Scenario::Backend::kSim) {
+      sim::TestBenchOptions bench_options;
+      bench_options.context = options.context;
+      bench_options.seed = seed;
+      bench = std::make_unique<sim::TestBench>(scenario.world, bench_options);
+      sim = std::make_unique<sim::SimBackend>(bench.get());
+      backend = sim.get();
+      return;
+    }
+    urdf.emplace(sim::RobotModel::Load(scenario.world.robot.urdf_path));
+    const HeadLimits limits{urdf->pan_min_rad(), urdf->pan_max_rad(), urdf->tilt_min_rad(),
+                            urdf->tilt_max_rad()};
+    hw_backend = hw::MakeHwBackend(*scenario.hw, limits);
+    backend = hw_backend.get();
+  }
+  // The head's kinematics, from the URDF.
+  const sim::RobotModel& kinematics() const { return bench ? bench->robot() : *urdf; }
+
+  std::unique_ptr<sim::TestBench> bench;
+  std::unique_ptr<sim::SimBackend> sim;
+  std::optional<sim::RobotModel> urdf;
+  std::unique_ptr<RobotBackend> hw_backend;
+  RobotBackend* backend = nullptr;
+};
+
 }  // namespace
 
 search::SearchWorld SearchWorldOf(const sim::WorldConfig& world) {
@@ -241,6 +274,18 @@ search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntr
   return camera;
 }
 
+search::CameraModel CameraModelOf(const sim::RobotModel& robot, const RobotBackend& backend) {
+  const CameraCalibration calibration = backend.camera_calibration();
+  search::CameraModel camera =
+      CameraModelOf(robot, calibration.rgb, calibration.min_range_m, calibration.max_range_m);
+  const HeadLimits limits = backend.head_limits();
+  camera.pan_min_rad = limits.pan_min_rad;
+  camera.pan_max_rad = limits.pan_max_rad;
+  camera.tilt_min_rad = limits.tilt_min_rad;
+  camera.tilt_max_rad = limits.tilt_max_rad;
+  return camera;
+}
+
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = Clock::now();
   if (options.models == nullptr && !fs::is_regular_file(options.models_path)) {
@@ -276,25 +321,27 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   inputs.world = SearchWorldOf(scenario.world);
   inputs.target = TargetPriorOf(scenario.world, catalogue, scenario.target);
 
-  sim::TestBenchOptions bench_options;
-  bench_options.context = options.context;
-  bench_options.seed = outcome.seed;
-  sim::TestBench bench(scenario.world, bench_options);
-  sim::SimBackend robot(&bench);
-  inputs.camera = CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
-                                bench.kinect().params().MinRangeM(),
-                                bench.kinect().params().MaxRangeM());
+  RunRobot run_robot(scenario, options, outcome.seed);
+  RobotBackend& robot = *run_robot.backend;
+  inputs.camera = CameraModelOf(run_robot.kinematics(), robot);
+  ErrandParams errand_params;
+  if (scenario.hw) {
+    errand_params.move_timeout_s = scenario.hw->move_timeout_s;
+    errand_params.head_timeout_s = scenario.hw->head_timeout_s;
+  }
   const BasePose2d start_pose = robot.base_pose();
+  sim::TestBench* bench = run_robot.bench.get();
 
   // Half-size copies of each pose's pictures for summary.png.
   std::vector<cv::Mat> summary_columns;
   // The evaluator's view of each look, from the bench's labels of that capture.
   std::vector<std::optional<TargetInView>> truths;
-  const LabelNames names = LabelNamesOf(bench, scenario.target);
+  const LabelNames names = bench ? LabelNamesOf(*bench, scenario.target) : LabelNames{};
   auto run = [&](const fs::path* staging) {
     const LookObserver observer = [&](const LookRecord& look) {
       if (options.progress) std::fprintf(stderr, "%s\n", ProgressLine(look.step).c_str());
-      truths.push_back(EvaluateLook(look, names, &bench, robot));
+      truths.push_back(bench ? EvaluateLook(look, names, bench, *run_robot.sim)
+                             : std::optional<TargetInView>());
       if (options.on_look) options.on_look(look);
       if (staging == nullptr) return;
       const std::string name = PoseName(look.step.pose);
@@ -310,11 +357,13 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
       WriteImage(*staging / (name + "_map.png"), map);
       summary_columns.push_back(SummaryColumn(rgb, map));
     };
-    outcome.result = RunErrand(robot, recognizer, inputs, ErrandParams{}, observer);
+    outcome.result = RunErrand(robot, recognizer, inputs, errand_params, observer);
 
-    // The evaluator: ground truth from the bench, after the run.
-    for (const sim::SettledObject& object : bench.physics().objects()) {
-      if (object.model == scenario.target) outcome.truth_W = bench.ObjectCentreW(object);
+    // The evaluator: ground truth from the bench, after the run (none on the real robot).
+    if (bench) {
+      for (const sim::SettledObject& object : bench->physics().objects()) {
+        if (object.model == scenario.target) outcome.truth_W = bench->ObjectCentreW(object);
+      }
     }
     if (outcome.result.estimate_W && outcome.truth_W) {
       outcome.error_m = (*outcome.result.estimate_W - *outcome.truth_W).norm();
@@ -325,7 +374,8 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     j["target"] = scenario.target;
     j["planner"] = outcome.planner;
     j["seed"] = outcome.seed;
-    j["context"] = sim::ToString(options.context);
+    j["backend"] = bench ? "sim" : "hw";
+    j["context"] = bench ? nlohmann::json(sim::ToString(options.context)) : nullptr;
     j["found"] = outcome.result.found;
     j["status"] = search::ToString(outcome.result.status);
     j["message"] = outcome.result.message;

@@ -29,6 +29,9 @@ search::TargetPrior TargetPriorOf(const sim::WorldConfig& world, const sim::Cata
                                   const std::string& target);
 search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntrinsics& rgb,
                                   double min_range_m, double max_range_m);
+// The camera model of a running robot: the head's kinematics from the URDF, its joint limits and
+// the camera's calibration as the backend reports them.
+search::CameraModel CameraModelOf(const sim::RobotModel& robot, const RobotBackend& backend);
 
 struct RunOptions {
   std::optional<std::string> planner;  // overrides the scenario's

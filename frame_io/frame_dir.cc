@@ -161,7 +161,8 @@ void WriteFrameDir(const std::string& dir, const RgbdFrame& frame,
     json["X_WC"] = TransformToJson(frame.X_WC);
     json["X_WD"] = TransformToJson(frame.X_WD);
     json["depth_intrinsics"] = IntrinsicsToJson(KD);
-    json["timestamp_s"] = frame.timestamp_s;
+    json["rgb_time_s"] = frame.rgb_time_s;
+    json["depth_time_s"] = frame.depth_time_s;
     std::ofstream out(staging / "frame.json");
     out << json.dump(2) << "\n";
     if (!out) throw InputError((staging / "frame.json").string() + ": cannot write");
@@ -192,7 +193,10 @@ RgbdFrame ReadFrameDir(const std::string& dir, std::vector<std::uint16_t>* label
   if (json.contains("X_WD")) {
     frame.X_WD = TransformFromJson(json["X_WD"], json_path.string() + ": X_WD");
   }
-  frame.timestamp_s = json.value("timestamp_s", 0.0);
+  // Directories written before the per-stream times have one timestamp_s for both.
+  const double timestamp_s = json.value("timestamp_s", 0.0);
+  frame.rgb_time_s = json.value("rgb_time_s", timestamp_s);
+  frame.depth_time_s = json.value("depth_time_s", timestamp_s);
 
   const CameraIntrinsics& K = frame.rgb_intrinsics;
   cv::Mat bgr = ReadImage(root / "rgb.png", CV_8UC3, K);

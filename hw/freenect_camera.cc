@@ -340,7 +340,8 @@ FreenectCapture FreenectCamera::Impl::Capture() {
   DepthFromDisparity(registration_, raw, &frame.depth_raw_m);
   RegisterDepthToRgb(registration_, frame.depth_raw_m, &frame.depth_registered_m);
   frame.raw_disparity = std::move(raw);
-  frame.timestamp_s = capture.depth_time_s;
+  frame.rgb_time_s = capture.rgb_time_s;
+  frame.depth_time_s = capture.depth_time_s;
   capture.status = FreenectCapture::Status::kFrame;
   return capture;
 }

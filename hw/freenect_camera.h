@@ -38,7 +38,7 @@ struct FreenectCapture {
   Status status = Status::kTimeout;
   std::string message;
   // Valid when status is kFrame. X_WC and X_WD are identity (the camera does not know where it
-  // is); timestamp_s is the depth image's host arrival time.
+  // is); rgb_time_s and depth_time_s are the images' host arrival times (as below).
   RgbdFrame frame;
   // Host arrival time of each stream [s, steady clock] and the device's own 32-bit timestamps.
   double rgb_time_s = 0.0, depth_time_s = 0.0;

@@ -71,6 +71,12 @@ void ObjectSearch::RebuildActions() {
   }
 }
 
+void ObjectSearch::ExcludeStanding(const Action& action) {
+  // By the base's grid cell: the standing index changes when the robot's pose rebuilds Ψ.
+  const int cell = grid_.CellAt({action.base.x_m, action.base.y_m});
+  if (cell >= 0) unreachable_grid_cells_.push_back(cell);
+}
+
 PlanningContext ObjectSearch::Context() const {
   PlanningContext context;
   context.space = &space_;
@@ -85,6 +91,10 @@ PlanningContext ObjectSearch::Context() const {
   for (int g : used_grid_cells_) {
     const int s = actions_.FindGridCell(g);
     if (s >= 0) context.used_standing.push_back(s);
+  }
+  for (int g : unreachable_grid_cells_) {
+    const int s = actions_.FindGridCell(g);
+    if (s >= 0) context.unreachable_standing.push_back(s);
   }
   context.params = &params_;
   return context;

@@ -39,6 +39,9 @@ class ObjectSearch {
   // Floor-level obstacles found in the depth frames (x, y in W); Ψ is rebuilt.
   void AddFloorObstacles(const std::vector<Eigen::Vector2d>& points_xy_W);
   void SetRobotPose(const BasePose2d& robot);
+  // The robot could not reach `action`'s standing cell (its goal was aborted, rejected or timed
+  // out): later plans leave that cell out, so the next one is the next best pose.
+  void ExcludeStanding(const Action& action);
 
   const SearchSpace& space() const { return space_; }
   const ActionSpace& actions() const { return actions_; }
@@ -72,6 +75,7 @@ class ObjectSearch {
   std::unique_ptr<OcclusionMap> occlusion_;
   std::unique_ptr<SearchPlanner> planner_;
   std::vector<int> used_grid_cells_;
+  std::vector<int> unreachable_grid_cells_;
   double light_ = 1.0;
   double remaining_mass_ = 1.0;
   int looks_ = 0;

@@ -144,6 +144,8 @@ const char* ToString(PlanStatus status) {
     case PlanStatus::kMassExhausted: return "remaining probability mass exhausted";
     case PlanStatus::kBudgetExhausted: return "pose budget exhausted";
     case PlanStatus::kBaseFailed: return "the base failed to move";
+    case PlanStatus::kCameraFailed: return "the camera delivered no frame";
+    case PlanStatus::kRobotFailed: return "the robot failed";
   }
   return "unknown";
 }
@@ -165,6 +167,10 @@ PlanResult SearchPlanner::Plan(const PlanningContext& context) {
   }
   const std::vector<Candidate> candidates = DoRank(context);
   for (const Candidate& candidate : candidates) {
+    if (std::find(context.unreachable_standing.begin(), context.unreachable_standing.end(),
+                  candidate.action.standing) != context.unreachable_standing.end()) {
+      continue;
+    }
     const ActionSpace::Cell& cell = context.actions->cells()[candidate.action.standing];
     GridPath path = FindPath(*context.grid, context.robot_grid_cell, cell.grid_cell);
     if (!path.found) {

@@ -25,6 +25,8 @@ enum class PlanStatus {
   kMassExhausted,       // too little probability left that the target is in Ω unseen
   kBudgetExhausted,     // the pose budget is spent
   kBaseFailed,          // the robot's base failed to move too many times (reported by the loop)
+  kCameraFailed,        // the camera delivered no frame: timeout, device lost (by the loop)
+  kRobotFailed,         // the robot cannot go on: no transform, middleware gone (by the loop)
 };
 const char* ToString(PlanStatus status);
 
@@ -40,6 +42,9 @@ struct PlanningContext {
   const ActionSpace* actions = nullptr;
   int robot_grid_cell = -1;
   std::vector<int> used_standing;  // indices into actions->cells() already looked from
+  // Indices into actions->cells() the robot failed to reach (its goal aborted, rejected or timed
+  // out): no planner picks them again.
+  std::vector<int> unreachable_standing;
   const SearchParams* params = nullptr;
 };
 

@@ -667,12 +667,11 @@ bool PhysicsWorld::BaseCollides(const BasePose2d& pose) const {
   return !impl_->BaseHit(pose).empty();
 }
 
-MoveResult PhysicsWorld::MoveBase(const BasePose2d& from, const BasePose2d& goal) const {
+BaseMotion PhysicsWorld::MoveBase(const BasePose2d& from, const BasePose2d& goal) const {
   auto hit = [&](const BasePose2d& pose) { return impl_->BaseHit(pose); };
-  MoveResult result;
+  BaseMotion result;
   result.final_pose = from;
   if (const std::string what = hit(from); !what.empty()) {
-    result.status = MoveResult::Status::kCollision;
     result.message =
         "base at the start " + FormatXy(from.x_m, from.y_m) + " already touches " + what;
     return result;
@@ -684,14 +683,13 @@ MoveResult PhysicsWorld::MoveBase(const BasePose2d& from, const BasePose2d& goal
     const double t = static_cast<double>(k) / samples;
     const BasePose2d pose{from.x_m + t * dx, from.y_m + t * dy, from.yaw_rad};
     if (const std::string what = hit(pose); !what.empty()) {
-      result.status = MoveResult::Status::kCollision;
-      result.message = "base would hit " + what + " at " + FormatXy(pose.x_m, pose.y_m);
+        result.message = "base would hit " + what + " at " + FormatXy(pose.x_m, pose.y_m);
       return result;
     }
     result.final_pose = pose;
   }
   // Turning in place cannot collide: the base is a cylinder about its own axis.
-  result.status = MoveResult::Status::kReached;
+  result.reached = true;
   result.final_pose = goal;
   return result;
 }

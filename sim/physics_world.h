@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/pose.h"
-#include "core/robot_backend.h"
 #include "sim/catalogue.h"
 #include "sim/mesh.h"
 #include "sim/world_config.h"
@@ -25,6 +24,13 @@ struct SettleReport {
   int steps = 0;         // 240 Hz steps until every object came to rest, over all rounds
   int replacements = 0;  // objects re-placed after falling off or interpenetrating
   double max_penetration_m = 0.0;  // deepest contact between objects at the end
+};
+
+// One straight base motion on the bench: reached, or stopped before what it would hit.
+struct BaseMotion {
+  bool reached = false;
+  BasePose2d final_pose;  // the goal when reached, the last free pose otherwise
+  std::string message;
 };
 
 // The Bullet world of the bench: a static room (floor, four walls) and tables, and dynamic
@@ -54,9 +60,9 @@ class PhysicsWorld {
   bool BaseCollides(const BasePose2d& pose) const;
 
   // Moves the base kinematically from `from` to `goal`: straight line in steps of at most 1 cm,
-  // then turns in place. Stops before the first pose that collides and reports kCollision, with
-  // the last free pose and a message naming what it would hit and the base position where.
-  MoveResult MoveBase(const BasePose2d& from, const BasePose2d& goal) const;
+  // then turns in place. Stops before the first pose that collides (reached false), with the
+  // last free pose and a message naming what it would hit and the base position where.
+  BaseMotion MoveBase(const BasePose2d& from, const BasePose2d& goal) const;
 
  private:
   struct Impl;

@@ -241,7 +241,9 @@ SimFrame TestBench::Capture(const BasePose2d& base, double pan_rad, double tilt_
   Views views;
   SimFrame frame;
   CaptureInto(base, pan_rad, tilt_rad, noise_seed, &views, &frame);
-  frame.frame.timestamp_s = static_cast<double>(frame_count_) / kinect_.params().frame_rate_hz;
+  // Both streams at the bench's own frame clock; SimBackend puts them on its simulated time.
+  frame.frame.rgb_time_s = static_cast<double>(frame_count_) / kinect_.params().frame_rate_hz;
+  frame.frame.depth_time_s = frame.frame.rgb_time_s;
   ++frame_count_;
   return frame;
 }

@@ -1,6 +1,6 @@
 # Tests mirror the source tree: tests/core for core/, tests/sim for sim/, ...
 # Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared),
-# `fakenect` (replays a Kinect dump through Debian's fakenect).
+# `fakenect` (replays a Kinect dump through Debian's fakenect), `ros` (a ROS master and a test robot).
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(search)

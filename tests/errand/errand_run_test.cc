@@ -147,15 +147,26 @@ class StuckBase : public RobotBackend {
   explicit StuckBase(RobotBackend* inner) : inner_(inner) {}
 
  private:
-  RgbdFrame DoCapture() override { return inner_->Capture(); }
-  MoveResult DoMoveBase(const BasePose2d&) override {
-    ++moves;
-    return {MoveResult::Status::kCollision, inner_->base_pose(), "the bumper is pressed"};
+  CaptureResult DoCapture(const CaptureRequest& request) override {
+    return inner_->Capture(request);
   }
-  void DoSetPanTilt(double pan_rad, double tilt_rad) override {
-    inner_->SetPanTilt(pan_rad, tilt_rad);
+  MoveResult DoMoveBase(const MoveGoal&) override {
+    ++moves;
+    MoveResult result;
+    result.status = MoveResult::Status::kAborted;
+    result.final_pose = inner_->base_pose();
+    result.message = "the bumper is pressed";
+    return result;
+  }
+  HeadResult DoSetPanTilt(double pan_rad, double tilt_rad, double timeout_s) override {
+    return inner_->SetPanTilt(pan_rad, tilt_rad, timeout_s);
   }
   BasePose2d DoGetBasePose() const override { return inner_->base_pose(); }
+  HeadLimits DoGetHeadLimits() const override { return inner_->head_limits(); }
+  CameraCalibration DoGetCameraCalibration() const override {
+    return inner_->camera_calibration();
+  }
+  double DoGetTime() const override { return inner_->now_s(); }
 
   RobotBackend* inner_;
 
@@ -178,9 +189,7 @@ TEST(ErrandScenarioTest, ABaseThatCannotMoveEndsTheRunAsSuchNotAsBlockedPaths) {
   inputs.world = SearchWorldOf(scenario.world);
   inputs.target = TargetPriorOf(scenario.world, sim::LoadCatalogue(scenario.world.catalogue_path),
                                 scenario.target);
-  inputs.camera = CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
-                                bench.kinect().params().MinRangeM(),
-                                bench.kinect().params().MaxRangeM());
+  inputs.camera = CameraModelOf(bench.robot(), robot);
   ErrandParams params;
   const ErrandResult result = RunErrand(robot, recognizer, inputs, params);
   EXPECT_FALSE(result.found);

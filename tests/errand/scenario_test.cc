@@ -59,6 +59,46 @@ TEST(ScenarioTest, LightScaleDimsEveryLight) {
   EXPECT_DOUBLE_EQ(dim.world.ambient, 0.15 * bright.world.ambient);
 }
 
+// `backend: hw` with its hw block, read as strictly as the rest; on a build without ROS the
+// scenario says exactly that.
+TEST_F(ScenarioFileTest, BackendHwReadsTheHwBlockOrSaysTheBuildHasNoRos) {
+  const std::string path = Write(
+      "world: WORLDS/homemate_room.yaml\ntarget: yellow_cup\nbackend: hw\n"
+      "hw: {camera: freenect, frames: {camera: kinect_rgb}, timeouts: {capture_s: 3}}\n");
+  if (!hw::HwBackendBuilt()) {
+    EXPECT_EQ(ErrorOf(path).rfind(path + ": backend: hw needs the ROS 1 backend, which this "
+                                         "build does not have",
+                                  0),
+              0u)
+        << ErrorOf(path);
+    return;
+  }
+  const Scenario scenario = LoadScenario(path);
+  EXPECT_EQ(scenario.backend, Scenario::Backend::kHw);
+  ASSERT_TRUE(scenario.hw.has_value());
+  EXPECT_EQ(scenario.hw->camera, hw::CameraSource::kFreenect);
+  EXPECT_EQ(scenario.hw->camera_frame, "kinect_rgb");
+  EXPECT_EQ(scenario.hw->base_frame, "base_link");
+  EXPECT_DOUBLE_EQ(scenario.hw->capture_timeout_s, 3.0);
+}
+
+TEST_F(ScenarioFileTest, HwBlockErrorsNameTheKey) {
+  if (!hw::HwBackendBuilt()) GTEST_SKIP() << "this build has no ROS backend";
+  const std::string head = "world: WORLDS/homemate_room.yaml\ntarget: yellow_cup\nbackend: hw\n";
+  std::string path = Write(head + "hw: {camera: webcam}\n");
+  EXPECT_EQ(ErrorOf(path), path + ": hw.camera: unknown value 'webcam' (valid: ros, freenect)");
+  path = Write(head + "hw: {timeouts: {capture_s: 0}}\n");
+  EXPECT_EQ(ErrorOf(path), path + ": hw.timeouts.capture_s: must be a positive number, got 0");
+  path = Write(head + "hw: {head: {pan_topic: /pan}}\n");
+  EXPECT_EQ(ErrorOf(path).rfind(path + ": hw.head", 0), 0u) << ErrorOf(path);
+  EXPECT_NE(ErrorOf(path).find("pan_topic"), std::string::npos) << ErrorOf(path);
+  path = Write(head + "hw: {frames: {map: 'my map'}}\n");
+  EXPECT_EQ(ErrorOf(path), path + ": hw.frames.map: must be a ROS name without spaces, got 'my map'");
+  // A hw block on a sim scenario is a mistake, not ignored.
+  path = Write("world: WORLDS/homemate_room.yaml\ntarget: yellow_cup\nhw: {}\n");
+  EXPECT_EQ(ErrorOf(path), path + ": hw: only with backend: hw (this scenario runs on the sim)");
+}
+
 TEST_F(ScenarioFileTest, UnknownTargetListsTheCatalogue) {
   const std::string path = Write("world: WORLDS/homemate_room.yaml\ntarget: teapot\n");
   const std::string error = ErrorOf(path);

@@ -10,3 +10,22 @@ cogrec_add_test(NAME freenect_replay_test SOURCES freenect_replay_test.cc
 target_compile_definitions(freenect_replay_test PRIVATE
   FREENECT_REPLAY_PROBE="$<TARGET_FILE:freenect_replay_probe>")
 add_dependencies(freenect_replay_test cogrec object_models freenect_replay_probe)
+
+# The ROS backend against a real rosmaster on loopback and a test robot node that renders the
+# bench's frames (label `ros`; only when the ROS backend is built).
+if(COGREC_HAVE_ROS)
+  add_library(cogrec_test_robot_bench STATIC ros/robot_bench.cc)
+  target_include_directories(cogrec_test_robot_bench PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(cogrec_test_robot_bench PUBLIC cogrec_core PRIVATE cogrec_sim)
+  add_executable(test_robot_node ros/test_robot_node.cc)
+  # ROS 1's message headers need C++17 (std::allocator<void>::rebind).
+  set_target_properties(test_robot_node PROPERTIES CXX_STANDARD 17
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(test_robot_node PRIVATE cogrec_test_robot_bench PkgConfig::ROS1)
+  cogrec_add_test(NAME ros_backend_test SOURCES ros_backend_test.cc
+    LIBS nlohmann_json::nlohmann_json LABELS ros slow
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE)
+  target_compile_definitions(ros_backend_test PRIVATE
+    TEST_ROBOT_NODE="$<TARGET_FILE:test_robot_node>")
+  add_dependencies(ros_backend_test cogrec object_models test_robot_node)
+endif()

@@ -286,8 +286,8 @@ TEST(PhysicsWorldTest, MoveIntoTheTableStopsOutsideItsInflatedFootprint) {
   const TableConfig& table = bench.world.tables[0];
   const BasePose2d from{1.1, 0.5, kPi / 2};
   const BasePose2d goal{1.1, 1.8, 0.0};
-  const MoveResult result = physics->MoveBase(from, goal);
-  EXPECT_EQ(result.status, MoveResult::Status::kCollision);
+  const BaseMotion result = physics->MoveBase(from, goal);
+  EXPECT_FALSE(result.reached);
   EXPECT_NE(result.message.find("base would hit table 'table' at ("), std::string::npos)
       << result.message;
   const double clearance = DistanceToTable(table, result.final_pose.x_m, result.final_pose.y_m);
@@ -302,8 +302,8 @@ TEST(PhysicsWorldTest, FreeMoveReachesTheGoal) {
   const Bench bench = MakeBench(7);
   const auto physics = Build(bench);
   const BasePose2d goal{0.4, 3.2, 1.0};
-  const MoveResult result = physics->MoveBase({0.4, 0.4, 0.0}, goal);
-  EXPECT_EQ(result.status, MoveResult::Status::kReached) << result.message;
+  const BaseMotion result = physics->MoveBase({0.4, 0.4, 0.0}, goal);
+  EXPECT_TRUE(result.reached) << result.message;
   EXPECT_EQ(result.final_pose.x_m, goal.x_m);
   EXPECT_EQ(result.final_pose.y_m, goal.y_m);
   EXPECT_EQ(result.final_pose.yaw_rad, goal.yaw_rad);
@@ -312,8 +312,8 @@ TEST(PhysicsWorldTest, FreeMoveReachesTheGoal) {
 TEST(PhysicsWorldTest, GoalOutsideTheRoomHitsTheWall) {
   const Bench bench = MakeBench(7);
   const auto physics = Build(bench);
-  const MoveResult result = physics->MoveBase({0.5, 1.0, 0.0}, {-1.0, 1.0, 0.0});
-  EXPECT_EQ(result.status, MoveResult::Status::kCollision);
+  const BaseMotion result = physics->MoveBase({0.5, 1.0, 0.0}, {-1.0, 1.0, 0.0});
+  EXPECT_FALSE(result.reached);
   EXPECT_NE(result.message.find("the wall at x = 0 m"), std::string::npos) << result.message;
   EXPECT_GE(result.final_pose.x_m, kRobotRadiusM);
   EXPECT_LT(result.final_pose.x_m, kRobotRadiusM + 0.011);

@@ -197,21 +197,36 @@ TEST(SimBackendTest, HonoursTheBackendContract) {
   const BasePose2d start = robot.base_pose();
   EXPECT_DOUBLE_EQ(start.x_m, bench.world().robot.start_x_m);
   // Into the table: stops before it and says why.
-  const MoveResult blocked = robot.MoveBase({1.1, 1.8, 0.0});
-  EXPECT_EQ(blocked.status, MoveResult::Status::kCollision);
+  const MoveResult blocked = robot.MoveBase({{1.1, 1.8, 0.0}});
+  EXPECT_EQ(blocked.status, MoveResult::Status::kAborted);
   EXPECT_NE(blocked.message.find("table"), std::string::npos) << blocked.message;
   EXPECT_FALSE(bench.physics().BaseCollides(robot.base_pose()));
   // A free move gets there.
-  const MoveResult free_move = robot.MoveBase({0.5, 0.6, 1.0});
-  EXPECT_EQ(free_move.status, MoveResult::Status::kReached) << free_move.message;
+  const MoveResult free_move = robot.MoveBase({{0.5, 0.6, 1.0}});
+  EXPECT_EQ(free_move.status, MoveResult::Status::kSucceeded) << free_move.message;
   EXPECT_NEAR(robot.base_pose().x_m, 0.5, 1e-9);
-  // Joint limits are input errors; a capture carries the camera pose.
-  EXPECT_THROW(robot.SetPanTilt(0.0, -1.5), InputError);
-  robot.SetPanTilt(0.2, -0.3);
-  const RgbdFrame frame = robot.Capture();
-  EXPECT_TRUE(frame.X_WC.isApprox(
+  // The head reports the angles it reached; a capture carries the camera pose.
+  const HeadResult head = robot.SetPanTilt(0.2, -0.3);
+  EXPECT_EQ(head.status, HeadResult::Status::kReached);
+  EXPECT_DOUBLE_EQ(head.tilt_rad, -0.3);
+  const CaptureResult capture = robot.Capture();
+  ASSERT_EQ(capture.status, CaptureResult::Status::kOk);
+  // On the simulated clock the frame comes after both motions, on the Kinect's 30 Hz grid.
+  EXPECT_GT(free_move.duration_s, 0.0);
+  EXPECT_GE(capture.frame.rgb_time_s, blocked.duration_s + free_move.duration_s + head.duration_s);
+  EXPECT_DOUBLE_EQ(capture.frame.depth_time_s, capture.frame.rgb_time_s);
+  EXPECT_NEAR(std::remainder(capture.frame.rgb_time_s * 30.0, 1.0), 0.0, 1e-6);
+  EXPECT_TRUE(capture.frame.X_WC.isApprox(
       bench.robot().X_WRgb(robot.base_pose().ToTransform(), 0.2, -0.3), 1e-12));
   EXPECT_THROW(SimBackend(&bench, BasePose2d{1.1, 1.8, 0.0}), InputError);
+}
+
+// A command outside the joint limits is the caller's bug: the interface aborts before the
+// backend sees it.
+TEST(SimBackendDeathTest, AnAngleOutsideTheLimitsAborts) {
+  TestBench bench(LoadWorldConfig(kRoom), {});
+  SimBackend robot(&bench);
+  EXPECT_DEATH(robot.SetPanTilt(0.0, -1.5), "outside the head's limits");
 }
 
 }  // namespace

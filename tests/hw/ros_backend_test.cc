@@ -1,0 +1,219 @@
+// The ROS 1 backend against a real master on loopback and the test robot node (label `ros`):
+// the case study through ROS finds the cup as the sim does; a camera that stops, an aborted goal
+// and missing TF. Every process started here is stopped by its pid.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/run_cogrec.h"
+
+namespace cogrec {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A TCP port nobody listens on now.
+int FreePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+  socklen_t length = sizeof(address);
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  ::close(fd);
+  return ntohs(address.sin_port);
+}
+
+bool Listening(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// A child process in its own group, output to `log`; stopped by its pid.
+pid_t Start(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execvp(argv[0], argv.data());
+    std::_Exit(127);
+  }
+  return pid;
+}
+
+void Stop(pid_t pid) {
+  if (pid <= 0) return;
+  ::kill(pid, SIGTERM);
+  for (int k = 0; k < 50; ++k) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+}
+
+class RosBackendTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::system("command -v rosmaster > /dev/null 2>&1") != 0) {
+      GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
+    }
+    dir_ = fs::temp_directory_path() /
+           ("cogrec_ros_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    port_ = FreePort();
+    master_uri_ = "http://127.0.0.1:" + std::to_string(port_) + "/";
+    ::setenv("ROS_MASTER_URI", master_uri_.c_str(), 1);
+    ::setenv("ROS_IP", "127.0.0.1", 1);
+    ::setenv("ROS_HOME", dir_.c_str(), 1);
+    master_ = Start({"rosmaster", "--core", "-p", std::to_string(port_)}, dir_ / "master.log");
+    for (int k = 0; k < 100 && !Listening(port_); ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_TRUE(Listening(port_)) << "rosmaster did not start on port " << port_;
+  }
+
+  void TearDown() override {
+    Stop(robot_);
+    Stop(master_);
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+
+  void StartRobot(std::vector<std::string> extra) {
+    const fs::path ready = dir_ / "robot.ready";
+    std::vector<std::string> args = {TEST_ROBOT_NODE, "--world",
+                                     std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml",
+                                     "--seed", "7", "--ready", ready.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    robot_ = Start(args, dir_ / "robot.log");
+    for (int k = 0; k < 300 && !fs::exists(ready); ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_TRUE(fs::exists(ready)) << "the test robot did not start; see " << dir_ / "robot.log";
+  }
+
+  testing::RunResult RunCaseStudy() {
+    return testing::RunCogrec("run tests/hw/data/case_study_ros.yaml --quiet --out " +
+                              (dir_ / "report").string());
+  }
+
+  nlohmann::json Report() {
+    std::ifstream in(dir_ / "report" / "result.json");
+    return nlohmann::json::parse(in);
+  }
+
+  fs::path dir_;
+  int port_ = 0;
+  std::string master_uri_;
+  pid_t master_ = -1, robot_ = -1;
+};
+
+TEST_F(RosBackendTest, TheCaseStudyThroughRosFindsTheCupAsTheSimDoes) {
+  StartRobot({});
+  const testing::RunResult run = RunCaseStudy();
+  ASSERT_EQ(run.status, 0) << run.stderr_text << run.stdout_text;
+  const nlohmann::json result = Report();
+  EXPECT_TRUE(result["found"].get<bool>()) << result["message"];
+  EXPECT_EQ(result["poses"], 2) << "the sim finds it at pose 2";
+  EXPECT_EQ(result["backend"], "hw");
+  EXPECT_TRUE(result["truth_m"].is_null()) << "no ground truth on the robot";
+  // The cup's estimate where the sim's run puts it (README: (1.100, 1.798, 0.779) m).
+  const nlohmann::json& estimate = result["estimate_m"];
+  EXPECT_NEAR(estimate[0].get<double>(), 1.100, 0.01);
+  EXPECT_NEAR(estimate[1].get<double>(), 1.798, 0.01);
+  EXPECT_EQ(result["steps"][1]["motion"], "reached");
+  // Frames come with ROS times, after the motion to them.
+  EXPECT_GT(result["steps"][1]["robot_time_s"].get<double>(),
+            result["steps"][0]["robot_time_s"].get<double>() +
+                result["steps"][1]["motion_s"].get<double>());
+}
+
+TEST_F(RosBackendTest, ACameraThatStopsEndsTheRunWithAClearErrorAndKeepsTheReport) {
+  StartRobot({"--camera-stops-after", "1"});
+  const auto start = std::chrono::steady_clock::now();
+  const testing::RunResult run = RunCaseStudy();
+  EXPECT_EQ(run.status, 1) << run.stderr_text;
+  EXPECT_NE(run.stderr_text.find("camera: timeout: no RGB and depth images"), std::string::npos)
+      << run.stderr_text;
+  const nlohmann::json result = Report();
+  EXPECT_FALSE(result["found"].get<bool>());
+  EXPECT_EQ(result["status"], "the camera delivered no frame");
+  EXPECT_EQ(result["poses"], 1) << "the first look is kept";
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 120.0);
+}
+
+TEST_F(RosBackendTest, AnAbortedGoalMakesTheSearchTakeTheNextPose) {
+  StartRobot({"--abort-goals", "1"});
+  const testing::RunResult run = RunCaseStudy();
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  const nlohmann::json result = Report();
+  ASSERT_GE(result["poses"].get<int>(), 2) << result["message"];
+  // The second look is from another pose than the aborted one, reached on the second goal.
+  const std::string motion = result["steps"][1]["motion"];
+  EXPECT_EQ(motion.rfind("reached after a goal aborted (move_base: test robot: goal aborted)", 0),
+            0u)
+      << motion;
+  EXPECT_NE(result["status"], "the base failed to move");
+  // The robot got the aborted goal, then another pose, where the second look was taken.
+  std::ifstream log(dir_ / "robot.log");
+  std::vector<std::array<double, 2>> goals;
+  std::vector<std::string> outcomes;
+  for (std::string word; log >> word;) {
+    if (word != "goal") continue;
+    std::array<double, 3> pose{};
+    std::string outcome;
+    log >> pose[0] >> pose[1] >> pose[2] >> outcome;
+    goals.push_back({pose[0], pose[1]});
+    outcomes.push_back(outcome);
+  }
+  ASSERT_GE(goals.size(), 2u);
+  EXPECT_EQ(outcomes[0], "aborted");
+  EXPECT_EQ(outcomes[1], "served");
+  const nlohmann::json& second = result["steps"][1]["robot"];
+  EXPECT_GT(std::hypot(goals[0][0] - goals[1][0], goals[0][1] - goals[1][1]), 0.05);
+  EXPECT_NEAR(second["x_m"].get<double>(), goals[1][0], 1e-3);
+  EXPECT_NEAR(second["y_m"].get<double>(), goals[1][1], 1e-3);
+}
+
+TEST_F(RosBackendTest, WithoutTransformsTheRunStopsWithAClearError) {
+  StartRobot({"--no-tf"});
+  const testing::RunResult run = RunCaseStudy();
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.stderr_text.find("no transform map -> base_link"), std::string::npos)
+      << run.stderr_text;
+  EXPECT_EQ(run.stderr_text.find('\n'), run.stderr_text.size() - 1) << "one line";
+}
+
+}  // namespace
+}  // namespace cogrec
