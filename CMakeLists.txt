@@ -42,6 +42,7 @@ add_subdirectory(study)
 add_subdirectory(hw)
 add_subdirectory(models)
 add_subdirectory(app)
+include(cmake/CogrecInstall.cmake)
 
 if(COGREC_BUILD_TESTS)
   enable_testing()

@@ -28,6 +28,7 @@ add_library(cogrec_recognition
 )
 target_link_libraries(cogrec_recognition PUBLIC cogrec_core PRIVATE ${PCL_LIBRARIES})
 target_include_directories(cogrec_recognition SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_features(cogrec_recognition PUBLIC cxx_std_20)
 target_compile_definitions(cogrec_recognition PRIVATE ${PCL_DEFINITIONS})
 # Colour clustering and SIFT (OpenCV) and the object model files (JSON).
 target_link_libraries(cogrec_recognition PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json)

@@ -14,5 +14,8 @@ add_library(cogrec_search
   search_world.cc
   utility.cc
 )
-target_include_directories(cogrec_search PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(cogrec_search PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/cogrec>)
+# Its headers use std::span.
+target_compile_features(cogrec_search PUBLIC cxx_std_20)
 target_link_libraries(cogrec_search PUBLIC cogrec_core Eigen3::Eigen)

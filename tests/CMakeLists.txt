@@ -1,6 +1,7 @@
 # Tests mirror the source tree: tests/core for core/, tests/sim for sim/, ...
 # Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared),
-# `fakenect` (replays a Kinect dump through Debian's fakenect), `ros` (a ROS master and a test robot).
+# `fakenect` (replays a Kinect dump through Debian's fakenect), `ros` (a ROS master and a test robot),
+# `install` (an installed tree and a consumer project).
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(search)
@@ -10,3 +11,4 @@ add_subdirectory(training)
 add_subdirectory(study)
 add_subdirectory(app)
 add_subdirectory(hw)
+add_subdirectory(install)
