@@ -8,6 +8,7 @@ add_executable(cogrec
   recognize_command.cc
   render_command.cc
   run_command.cc
+  sensor_stats_command.cc
   study_command.cc
   train_command.cc
 )
@@ -15,7 +16,7 @@ target_include_directories(cogrec PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec PRIVATE cogrec_sim cogrec_frame_io cogrec_recognition cogrec_training
   CLI11::CLI11 ${OpenCV_LIBS})
 target_link_libraries(cogrec PRIVATE cogrec_errand cogrec_study cogrec_study_report)
-target_link_libraries(cogrec PRIVATE cogrec_hw_kinect nlohmann_json::nlohmann_json)
+target_link_libraries(cogrec PRIVATE cogrec_hw_kinect cogrec_depth_sources nlohmann_json::nlohmann_json)
 
 # The object models `cogrec run` uses by default: trained on the test bench by `cogrec train`
 # (3 distances x 16 azimuths x 2 lights, about 20 s on two cores), again whenever the binary, the

@@ -33,5 +33,6 @@ Action AddEvaluateSegmentationCommand(CLI::App* parent);
 Action AddRunCommand(CLI::App* parent);
 Action AddRecordCommand(CLI::App* parent);
 Action AddStudyCommand(CLI::App* parent);
+Action AddSensorStatsCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

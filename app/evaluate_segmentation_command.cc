@@ -13,6 +13,7 @@
 
 #include "app/commands.h"
 #include "app/json_file.h"
+#include "app/rendered_views.h"
 #include "core/input_error.h"
 #include "recognition/cloud_io.h"
 #include "recognition/front_end.h"
@@ -28,10 +29,7 @@ namespace fs = std::filesystem;
 
 struct EvaluateSegmentationFlags {
   std::vector<std::string> mosd;
-  int rendered = 0;
-  std::string world = "worlds/homemate_room.yaml";
-  unsigned seed = 1;
-  std::string context = "osmesa";
+  RenderedViewFlags views;
   double min_iou = 0.5;
   bool per_scene = false;
   std::vector<std::string> set;
@@ -127,13 +125,10 @@ SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndPara
 // Rendered cluttered tables, one world a view; their category is the arrangement.
 std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& flags,
                                             const recognition::FrontEndParams& front_params) {
-  training::ClutterViewParams params;
-  params.views = flags.rendered;
-  params.seed = flags.seed;
-  params.context = sim::ParseGlContextKind(flags.context, "--context");
+  const training::ClutterViewParams params = flags.views.Params();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<training::ClutterView> views =
-      training::EvaluateClutterSegmentation(sim::LoadWorldConfig(flags.world), params, front_params);
+      training::EvaluateClutterSegmentation(sim::LoadWorldConfig(flags.views.world), params, front_params);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                         .count();
   std::vector<SceneResult> results;
@@ -161,10 +156,10 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   params.min_iou = flags.min_iou;
   std::string error;
   if (!params.IsValid(&error)) throw InputError("--min-iou: must be in (0, 1]");
-  if (flags.mosd.empty() && flags.rendered <= 0) {
+  if (flags.mosd.empty() && flags.views.rendered <= 0) {
     throw InputError("give the scenes to score: --mosd PATH (real scenes) or --rendered N");
   }
-  if (flags.rendered < 0) throw InputError("--rendered: must be 0 or more views");
+  if (flags.views.rendered < 0) throw InputError("--rendered: must be 0 or more views");
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
   const recognition::FrontEndParams front_params = ParamsWithOverrides(flags.set);
   std::vector<fs::path> files;
@@ -173,7 +168,7 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   }
   std::vector<SceneResult> scenes;
   for (const fs::path& file : files) scenes.push_back(ScoreMosdScene(file, front_params, params));
-  if (flags.rendered > 0) {
+  if (flags.views.rendered > 0) {
     for (SceneResult& view : ScoreRenderedViews(flags, front_params)) scenes.push_back(view);
   }
 
@@ -224,17 +219,10 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
   command->add_option("--mosd", flags->mosd,
                       "Real scenes with mOSD ground truth: a labelled organized PCD, or a folder "
                       "searched for *.pcd (such as ../shared/data/mOSD); repeatable");
-  command->add_option("--rendered", flags->rendered,
-                      "Also render this many randomized cluttered tables on the bench (3 to 15 "
-                      "objects apart, touching, one behind another, or cut by the image edge; "
-                      "one world a view) and score them against the rendered labels");
-  command->add_option("--world", flags->world,
-                      "World file whose room, first table, robot and lights the rendered views "
-                      "start from")
-      ->capture_default_str();
-  command->add_option("--seed", flags->seed, "Seed of the rendered views")->capture_default_str();
-  command->add_option("--context", flags->context, "Offscreen GL context: osmesa or egl")
-      ->capture_default_str();
+  AddRenderedViewOptions(command, &flags->views,
+                         "Also render this many randomized cluttered tables on the bench (3 to 15 "
+                         "objects apart, touching, one behind another, or cut by the image edge; "
+                         "one world a view) and score them against the rendered labels");
   command->add_option("--min-iou", flags->min_iou,
                       "An object is found when one segment covers it at this intersection over "
                       "union")

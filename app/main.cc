@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
       "calibrate",
       "Measure the search's detection table d(c, s) from recognition runs on rendered frames");
   actions[calibrate] = cogrec::app::AddCalibrateCommand(calibrate);
+  CLI::App* sensor_stats = app.add_subcommand(
+      "sensor-stats",
+      "Measure depth images (real PCDs or rendered frames): noise, holes, shadows, side by side");
+  actions[sensor_stats] = cogrec::app::AddSensorStatsCommand(sensor_stats);
 
   try {
     app.parse(argc, argv);

@@ -184,31 +184,41 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
   return scene;
 }
 
+sim::SimFrame RenderClutterView(const ClutterGenerator& generator, int index,
+                                const sim::TestBenchOptions& options, ClutterScene* scene,
+                                double* tilt_rad) {
+  // A drawn world the physics cannot settle (an object toppled or pushed into another) is drawn
+  // again.
+  ClutterScene drawn;
+  std::unique_ptr<sim::TestBench> bench;
+  for (int attempt = 0; !bench; ++attempt) {
+    drawn = generator.Make(index, attempt);
+    try {
+      bench = std::make_unique<sim::TestBench>(drawn.world, options);
+    } catch (const InputError&) {
+      if (attempt >= kMaxRedraws) throw;
+    }
+  }
+  const double tilt = TiltOnto(bench->robot(), drawn.base.ToTransform(), drawn.aim_W);
+  sim::SimFrame frame = bench->Capture(drawn.base, drawn.pan_rad, tilt);
+  if (scene != nullptr) *scene = std::move(drawn);
+  if (tilt_rad != nullptr) *tilt_rad = tilt;
+  return frame;
+}
+
 std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& base,
                                                      const ClutterViewParams& params,
                                                      const recognition::FrontEndParams& front_end) {
   const ClutterGenerator generator(base, params);
   recognition::SegmentationScoreParams score_params;
   score_params.min_object_pixels = params.min_object_pixels;
+  sim::TestBenchOptions options;
+  options.context = params.context;
   std::vector<ClutterView> views;
   for (int k = 0; k < params.views; ++k) {
-    sim::TestBenchOptions options;
-    options.context = params.context;
-    // A drawn world the physics cannot settle (an object toppled or pushed into another) is
-    // drawn again.
     ClutterScene scene;
-    std::unique_ptr<sim::TestBench> bench_ptr;
-    for (int attempt = 0; !bench_ptr; ++attempt) {
-      scene = generator.Make(k, attempt);
-      try {
-        bench_ptr = std::make_unique<sim::TestBench>(scene.world, options);
-      } catch (const InputError&) {
-        if (attempt >= kMaxRedraws) throw;
-      }
-    }
-    sim::TestBench& bench = *bench_ptr;
-    const double tilt = TiltOnto(bench.robot(), scene.base.ToTransform(), scene.aim_W);
-    const sim::SimFrame frame = bench.Capture(scene.base, scene.pan_rad, tilt);
+    double tilt = 0.0;
+    const sim::SimFrame frame = RenderClutterView(generator, k, options, &scene, &tilt);
     const recognition::OrganizedCloud cloud = recognition::CloudFromFrame(frame.frame);
     std::vector<int> truth(frame.labels.begin(), frame.labels.end());
     for (int i = 0; i < cloud.size(); ++i) {

@@ -9,6 +9,7 @@
 #include "recognition/front_end.h"
 #include "recognition/segmentation_score.h"
 #include "sim/gl/gl_context.h"
+#include "sim/test_bench.h"
 #include "sim/world_config.h"
 
 namespace cogrec::training {
@@ -85,6 +86,13 @@ class ClutterGenerator {
 // The xy half extents of every catalogue model's mesh bounds, by model name. Throws InputError
 // when the catalogue or a mesh cannot be read.
 std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& catalogue_path);
+
+// Renders view `index` of the generator (its world settled by the physics, drawn again when the
+// physics rejects it) from its base, tilted onto the table. Fills scene and tilt_rad when given.
+// Throws InputError for invalid files and GlContextError when the GL backend cannot start.
+sim::SimFrame RenderClutterView(const ClutterGenerator& generator, int index,
+                                const sim::TestBenchOptions& options, ClutterScene* scene = nullptr,
+                                double* tilt_rad = nullptr);
 
 // Renders params.views views (each its own world, settled by the physics) and scores the front
 // end's segments against the rendered labels. Throws InputError for invalid params or files.
