@@ -41,6 +41,49 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// A field of unit-variance normal noise per pixel, correlated by a Gaussian kernel of sigma
+// correlation_px (separable, truncated at 3 sigma, scaled back to unit variance). Each white draw
+// is a hashed counter of its own stream, so the field depends on the seed alone.
+std::vector<float> CorrelatedNoiseField(int W, int H, std::uint64_t frame_key,
+                                        double correlation_px, const std::vector<float>& gaussian) {
+  const std::uint64_t mask = gaussian.size() - 1;
+  constexpr std::uint64_t kStream = std::uint64_t{1} << 40;
+  std::vector<float> white(static_cast<std::size_t>(W) * H);
+  for (std::size_t i = 0; i < white.size(); ++i) {
+    white[i] = gaussian[SplitMix64(frame_key ^ (kStream | i)) & mask];
+  }
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * correlation_px)));
+  std::vector<float> kernel(2 * radius + 1);
+  double sum_sq = 0.0;
+  for (int k = -radius; k <= radius; ++k) {
+    const double w = std::exp(-0.5 * k * k / (correlation_px * correlation_px));
+    kernel[k + radius] = static_cast<float>(w);
+    sum_sq += w * w;
+  }
+  // Each pass keeps unit variance: weights w / sqrt(sum w^2).
+  for (float& w : kernel) w = static_cast<float>(w / std::sqrt(sum_sq));
+  std::vector<float> rows(white.size()), field(white.size());
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      float acc = 0.0f;
+      for (int k = -radius; k <= radius; ++k) {
+        acc += kernel[k + radius] * white[static_cast<std::size_t>(v) * W + std::clamp(u + k, 0, W - 1)];
+      }
+      rows[static_cast<std::size_t>(v) * W + u] = acc;
+    }
+  }
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      float acc = 0.0f;
+      for (int k = -radius; k <= radius; ++k) {
+        acc += kernel[k + radius] * rows[static_cast<std::size_t>(std::clamp(v + k, 0, H - 1)) * W + u];
+      }
+      field[static_cast<std::size_t>(v) * W + u] = acc;
+    }
+  }
+  return field;
+}
+
 }  // namespace
 
 KinectModel::KinectModel(const KinectParams& params) : params_(params) {
@@ -195,6 +238,14 @@ void KinectModel::MakeUnshadowedDepth(const RenderImages& depth_view, std::uint6
   float* depth_out = depth_m->data();
   std::uint32_t* source_out = source->data();
 
+  const bool correlated = params_.disparity_noise_px > 0.0;
+  const std::vector<float> disparity_noise =
+      correlated ? CorrelatedNoiseField(W, H, frame_key, params_.disparity_noise_correlation_px,
+                                        gaussian_table_)
+                 : std::vector<float>();
+  const float disparity_sigma_raw =
+      static_cast<float>(params_.disparity_noise_px * params_.disparity_subpixels);
+
   ParallelRows(H, max_threads, [&](int, int row_begin, int row_end) {
   for (int v = row_begin; v < row_end; ++v) {
     for (int u = 0; u < W; ++u) {
@@ -224,9 +275,15 @@ void KinectModel::MakeUnshadowedDepth(const RenderImages& depth_view, std::uint6
           noise_a + noise_b * dz * dz + noise_g * std::sqrt(inv_z) * grazing_factor[level];
       const float step = z * z * inv_sfb;
       const float sigma_added = std::sqrt(std::max(sigma * sigma - step * step * (1.0f / 12.0f), 0.0f));
-      const float z_noisy = z + sigma_added * g_z;
-      if (!(z_noisy > 0.0f)) continue;
-      const float raw_exact = disparity_offset - sfb_f / z_noisy;
+      float raw_exact;
+      if (correlated) {
+        // Noise on the disparity field: the block match of pixel i errs with its neighbours'.
+        raw_exact = disparity_offset - sfb_f * inv_z + disparity_sigma_raw * disparity_noise[i];
+      } else {
+        const float z_noisy = z + sigma_added * g_z;
+        if (!(z_noisy > 0.0f)) continue;
+        raw_exact = disparity_offset - sfb_f / z_noisy;
+      }
       if (raw_exact < -0.5f || raw_exact >= RgbdFrame::kNoDisparity - 0.5f) continue;
       const int raw = RoundToInt(raw_exact);
       const float z_quantised = level_depth[raw];

@@ -62,6 +62,9 @@ void ReadKinectParams(const YamlReader& reader, KinectParams* params) {
   p.axial_noise_b = reader.NonNegativeNumber("axial_noise_b", p.axial_noise_b);
   p.axial_noise_c_m = reader.NonNegativeNumber("axial_noise_c_m", p.axial_noise_c_m);
   p.axial_noise_grazing = reader.NonNegativeNumber("axial_noise_grazing", p.axial_noise_grazing);
+  p.disparity_noise_px = reader.NonNegativeNumber("disparity_noise_px", p.disparity_noise_px);
+  p.disparity_noise_correlation_px =
+      InRange(reader, "disparity_noise_correlation_px", p.disparity_noise_correlation_px, 0.0, 10.0);
   p.lateral_noise_a_px = reader.NonNegativeNumber("lateral_noise_a_px", p.lateral_noise_a_px);
   p.lateral_noise_b_px = reader.NonNegativeNumber("lateral_noise_b_px", p.lateral_noise_b_px);
   p.max_incidence_deg =

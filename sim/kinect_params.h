@@ -35,6 +35,12 @@ struct KinectParams {
   double axial_noise_b = 0.0019;
   double axial_noise_c_m = 0.4;
   double axial_noise_grazing = 0.0001;
+  // Correlated depth noise (issue 16), off at 0: noise added to the disparity field before
+  // quantisation, as the device's block matching makes it, in place of the per-pixel axial noise
+  // above. Its sigma in disparity pixels (one pixel is disparity_subpixels raw levels), and the
+  // sigma of the Gaussian kernel that correlates it across neighbouring pixels [px].
+  double disparity_noise_px = 0.0;
+  double disparity_noise_correlation_px = 1.0;
   // Lateral noise sigma_L = a + b * theta / (pi/2 - theta) [px], visible at depth edges.
   double lateral_noise_a_px = 0.8;
   double lateral_noise_b_px = 0.035;

@@ -54,16 +54,24 @@ class SensorFidelity : public ::testing::Test {
       real.Add(LoadDepthImage(source));
     }
     real_ = real.Finish();
+    sim_ = MeasureRendered(World());
+  }
+
+  static sim::WorldConfig World() {
+    return sim::LoadWorldConfig(fs::path(COGREC_SOURCE_DIR) / "worlds/homemate_room.yaml");
+  }
+
+  // kRenderedViews cluttered tables of `world` (seed 1), as `sensor-stats --rendered` draws them.
+  static SensorStats MeasureRendered(const sim::WorldConfig& world) {
     training::ClutterViewParams params;
     params.views = kRenderedViews;
-    const training::ClutterGenerator generator(
-        sim::LoadWorldConfig(fs::path(COGREC_SOURCE_DIR) / "worlds/homemate_room.yaml"), params);
+    const training::ClutterGenerator generator(world, params);
     SensorStatsAccumulator rendered;
     for (int k = 0; k < kRenderedViews; ++k) {
       rendered.Add(DepthImageFromFrame(training::RenderClutterView(generator, k, {}).frame,
                                        "rendered view " + std::to_string(k)));
     }
-    sim_ = rendered.Finish();
+    return rendered.Finish();
   }
 
   void SetUp() override {
@@ -186,6 +194,31 @@ TEST_F(SensorFidelity, KnownGapsOfIssue16) {
     open += line + table;
   }
   if (!open.empty()) GTEST_SKIP() << "expected failures, the sim's known gaps:\n" << open;
+}
+
+// The correlated disparity noise fitted to mOSD (docs/kinect_model.md), default-off for now: with
+// it and the lateral jitter off, the noise statistics come within 20 % of the real ones.
+TEST_F(SensorFidelity, FittedDisparityNoiseMatchesTheRealNoise) {
+  sim::WorldConfig world = World();
+  world.kinect.disparity_noise_px = 0.05;
+  world.kinect.disparity_noise_correlation_px = 1.2;
+  world.kinect.lateral_noise_a_px = 0.0;
+  world.kinect.lateral_noise_b_px = 0.0;
+  const SensorStats fitted = MeasureRendered(world);
+  const std::set<std::string> noise = {"depth step", "plane residual", "neighbour correlation",
+                                       "correlation length"};
+  for (const auto& [statistic, comparisons] : AllStatistics(real_, fitted)) {
+    std::string where, table;
+    const double worst = Worst(comparisons, &where, &table);
+    std::printf("%s, real against the fitted sim (worst %.0f %%):\n%s", statistic.c_str(),
+                100.0 * worst, table.c_str());
+    if (noise.count(statistic) == 0) continue;
+    ASSERT_FALSE(comparisons.empty()) << statistic << ": no bin has enough data in both sets";
+    for (const Comparison& c : comparisons) {
+      EXPECT_LE(std::abs(c.RelativeDifference()), kTolerance)
+          << statistic << " at " << c.where << ": real " << c.real << ", fitted sim " << c.sim;
+    }
+  }
 }
 
 }  // namespace

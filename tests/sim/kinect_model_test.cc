@@ -192,6 +192,39 @@ TEST_F(KinectModelTest, SameSeedSameFrameOtherSeedOtherNoise) {
   EXPECT_NE(0, std::memcmp(first.data(), other.data(), first.size() * sizeof(float)));
 }
 
+// The correlated disparity noise (off by default): its sigma in disparity, the same at every
+// depth, its lag-1 correlation that of a Gaussian kernel (exp(-1 / (4 s^2))), seeded.
+TEST_F(KinectModelTest, CorrelatedDisparityNoiseHasItsSigmaAndCorrelation) {
+  EXPECT_EQ(KinectParams{}.disparity_noise_px, 0.0);
+  KinectParams params;
+  params.disparity_noise_px = 0.5;  // large against the 1/8 px quantisation
+  params.disparity_noise_correlation_px = 1.2;
+  params.lateral_noise_a_px = params.lateral_noise_b_px = 0.0;
+  const KinectModel kinect(params);
+  RenderWall(1.5);
+  MakeDepth(kinect, 3);
+  const double sfb = 8.0 * 580.0 * 0.075;
+  double sum = 0, sum2 = 0, lag1 = 0;
+  int n = 0;
+  for (int v = 140; v < 340; ++v) {
+    for (int u = 220; u < 420; ++u) {
+      // Disparity [px] from the raw value; its deviation from the wall's.
+      const double d = (1090.0 - raw_[v * 640 + u]) / 8.0 - sfb / 8.0 / 1.5;
+      const double right = (1090.0 - raw_[v * 640 + u + 1]) / 8.0 - sfb / 8.0 / 1.5;
+      sum += d, sum2 += d * d, lag1 += d * right, ++n;
+    }
+  }
+  const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sigma, std::hypot(0.5, 0.125 / std::sqrt(12.0)), 0.05);
+  const double expected_correlation = std::exp(-1.0 / (4.0 * 1.2 * 1.2)) * 0.25 / (0.25 + 0.0013);
+  EXPECT_NEAR(lag1 / sum2, expected_correlation, 0.06);
+  const std::vector<std::uint16_t> first = raw_;
+  MakeDepth(kinect, 3);
+  EXPECT_EQ(first, raw_);
+  MakeDepth(kinect, 4);
+  EXPECT_NE(first, raw_);
+}
+
 TEST_F(KinectModelTest, RawDisparityRoundTripsAndMarksNoReading) {
   for (double z : {0.8, 1.3, 2.0, 3.9}) {
     const std::uint16_t raw = kinect_.RawDisparityFromDepth(z);
