@@ -45,7 +45,8 @@ std::vector<NamedSet> ParseSets(const std::vector<std::string>& inputs) {
     if (name.empty() || path.empty()) {
       throw InputError("sensor-stats: '" + input + "': expected NAME=PATH or PATH");
     }
-    auto it = std::find_if(sets.begin(), sets.end(), [&](const NamedSet& s) { return s.name == name; });
+    auto it = std::find_if(sets.begin(), sets.end(),
+                           [&](const NamedSet& s) { return s.name == name; });
     if (it == sets.end()) it = sets.insert(sets.end(), NamedSet{name, {}, {}});
     for (std::string& source : sensor_stats::DepthSources(path)) it->sources.push_back(source);
   }
@@ -119,7 +120,9 @@ void PrintTable(const std::vector<NamedSet>& sets) {
   }
 }
 
-nlohmann::json Finite(double value) { return std::isfinite(value) ? nlohmann::json(value) : nullptr; }
+nlohmann::json Finite(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
 
 nlohmann::json StatsJson(const NamedSet& set) {
   nlohmann::json j = {{"name", set.name}, {"images", set.stats.images}, {"sources", set.sources}};

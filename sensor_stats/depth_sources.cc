@@ -34,7 +34,9 @@ std::vector<std::string> DepthSources(const std::string& path) {
       sources.push_back(it->path().string());
     }
   }
-  if (sources.empty()) throw InputError(path + ": the folder holds no .pcd file or frame directory");
+  if (sources.empty()) {
+    throw InputError(path + ": the folder holds no .pcd file or frame directory");
+  }
   std::sort(sources.begin(), sources.end());
   return sources;
 }
@@ -61,7 +63,8 @@ DepthImage DepthImageFromFrame(const RgbdFrame& frame, const std::string& source
   image.depth_m.resize(frame.depth_registered_m.size());
   for (std::size_t i = 0; i < image.depth_m.size(); ++i) {
     const float z = frame.depth_registered_m[i];
-    image.depth_m[i] = z > 0.0f ? static_cast<float>(std::lround(z * 1000.0f)) * 0.001f : std::nanf("");
+    image.depth_m[i] =
+        z > 0.0f ? static_cast<float>(std::lround(z * 1000.0f)) * 0.001f : std::nanf("");
   }
   return image;
 }

@@ -113,7 +113,8 @@ void SensorStatsAccumulator::AddPlaneWindows(const DepthImage& image) {
         for (int du = 0; du < n; ++du) {
           const int i = (v0 + dv) * W + u0 + du;
           const float z = image.depth_m[i];
-          const bool smooth = Valid(z) && (du == 0 || std::abs(z - image.depth_m[i - 1]) < JumpM(z)) &&
+          const bool smooth = Valid(z) &&
+                              (du == 0 || std::abs(z - image.depth_m[i - 1]) < JumpM(z)) &&
                               (dv == 0 || std::abs(z - image.depth_m[i - W]) < JumpM(z));
           if (!smooth) {
             usable = false;
@@ -280,8 +281,9 @@ void SensorStatsAccumulator::AddEdges(const DepthImage& image) {
         const float a = z[i - step], b = z[i + step];
         if (!Valid(a) || !Valid(b)) continue;
         const double jump = std::abs(b - a);
-        if (jump > JumpM(std::min(a, b)) && std::min(std::abs(z[i] - a), std::abs(z[i] - b)) >= 0.25 * jump &&
-            (z[i] - a) * (z[i] - b) < 0.0) {
+        const bool between = (z[i] - a) * (z[i] - b) < 0.0;
+        if (between && jump > JumpM(std::min(a, b)) &&
+            std::min(std::abs(z[i] - a), std::abs(z[i] - b)) >= 0.25 * jump) {
           flying[i] = 1;
         }
       }
@@ -322,9 +324,8 @@ SensorStats SensorStatsAccumulator::Finish() const {
     bin.hi_m = bin.lo_m + params_.bin_width_m;
     bin.pixels = data.pixels;
     std::vector<double> gaps;
-    for (auto it = data.levels.begin(); it != data.levels.end() && std::next(it) != data.levels.end();
-         ++it) {
-      gaps.push_back((*std::next(it) - *it) * 1e-5);
+    for (auto it = data.levels.begin(); it != data.levels.end(); ++it) {
+      if (std::next(it) != data.levels.end()) gaps.push_back((*std::next(it) - *it) * 1e-5);
     }
     bin.depth_step_m = data.levels.size() >= 10 ? Median(gaps) : kNaN;
     bin.windows = static_cast<std::int64_t>(data.windows.size());

@@ -67,7 +67,8 @@ std::vector<float> CorrelatedNoiseField(int W, int H, std::uint64_t frame_key,
     for (int u = 0; u < W; ++u) {
       float acc = 0.0f;
       for (int k = -radius; k <= radius; ++k) {
-        acc += kernel[k + radius] * white[static_cast<std::size_t>(v) * W + std::clamp(u + k, 0, W - 1)];
+        const int uk = std::clamp(u + k, 0, W - 1);
+        acc += kernel[k + radius] * white[static_cast<std::size_t>(v) * W + uk];
       }
       rows[static_cast<std::size_t>(v) * W + u] = acc;
     }
@@ -76,7 +77,8 @@ std::vector<float> CorrelatedNoiseField(int W, int H, std::uint64_t frame_key,
     for (int u = 0; u < W; ++u) {
       float acc = 0.0f;
       for (int k = -radius; k <= radius; ++k) {
-        acc += kernel[k + radius] * rows[static_cast<std::size_t>(std::clamp(v + k, 0, H - 1)) * W + u];
+        const int vk = std::clamp(v + k, 0, H - 1);
+        acc += kernel[k + radius] * rows[static_cast<std::size_t>(vk) * W + u];
       }
       field[static_cast<std::size_t>(v) * W + u] = acc;
     }

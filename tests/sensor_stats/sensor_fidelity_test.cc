@@ -3,8 +3,8 @@
 // table, looking onto it), measured by the same statistics. Each statistic of the sim must lie
 // within 20 % of the real one in every bin where both have enough data.
 //
-// A statistic the sim is known to miss by more than that is listed in kKnownGaps: KnownGapsOfIssue16
-// measures and reports each such gap in a skip ("sim is X % off: issue 16 item 1 open"), and fails
+// A statistic the sim is known to miss by more than that is listed in kKnownGaps:
+// KnownGapsOfIssue16 measures and reports each such gap in a skip ("sim is X % off: issue 16 item 1 open"), and fails
 // once one comes within 20 %, so that the list cannot go stale. Nothing is loosened. (Two tests,
 // not one a statistic: each test is a process that measures both sets again, about 10 s of CPU.)
 #include <algorithm>
@@ -119,7 +119,8 @@ std::vector<std::pair<std::string, std::vector<Comparison>>> AllStatistics(
   }
   std::vector<Comparison> holes, flying, shadows;
   if (real_surface > 0) {
-    holes.push_back({"bins of 100000 px or more", real_holes / real_surface, sim_holes / sim_surface});
+    holes.push_back(
+        {"bins of 100000 px or more", real_holes / real_surface, sim_holes / sim_surface});
   }
   if (real_edges > 0) {
     flying.push_back({"bins of 1000 edge px or more", 100.0 * real_flying / real_edges,
