@@ -348,6 +348,10 @@ TEST_F(WorldConfigTest, KinectOverridesAreChecked) {
             World() + ": kinect.rgb_max_gain: must be at least 1, got 0.5");
   EXPECT_EQ(ErrorOf(with("{axial_noise_a_m: -0.001}")),
             World() + ": kinect.axial_noise_a_m: must be zero or positive, got -0.001");
+  EXPECT_EQ(ErrorOf(with("{disparity_noise_correlation_px: 0}")),
+            World() + ": kinect.disparity_noise_correlation_px: must be in (0, 10], got 0");
+  EXPECT_EQ(ErrorOf(with("{disparity_noise_px: -0.05}")),
+            World() + ": kinect.disparity_noise_px: must be zero or positive, got -0.05");
   EXPECT_EQ(ErrorOf(with("{width: 0}")),
             World() + ": kinect.width: must be a positive whole number, got 0");
   EXPECT_EQ(ErrorOf(with("{ideal: maybe}")),
@@ -355,7 +359,8 @@ TEST_F(WorldConfigTest, KinectOverridesAreChecked) {
   EXPECT_EQ(ErrorOf(with("{focal_px: 580}")),
             World() + ": kinect.focal_px: unknown key (valid keys here: axial_noise_a_m, "
                       "axial_noise_b, axial_noise_c_m, axial_noise_grazing, baseline_m, "
-                      "depth_focal_px, disparity_offset, disparity_subpixels, frame_rate_hz, "
+                      "depth_focal_px, disparity_noise_correlation_px, disparity_noise_px, "
+                      "disparity_offset, disparity_subpixels, frame_rate_hz, "
                       "height, ideal, lateral_noise_a_px, lateral_noise_b_px, max_incidence_deg, "
                       "max_range_m, min_range_m, near_max_range_m, near_min_range_m, near_mode, "
                       "rgb_focal_px, rgb_gamma, rgb_max_gain, rgb_read_noise, rgb_shot_noise, "
