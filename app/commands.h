@@ -17,5 +17,6 @@ Action AddEvaluateSegmentationCommand(CLI::App* parent);
 Action AddRunCommand(CLI::App* parent);
 Action AddRecordCommand(CLI::App* parent);
 Action AddStudyCommand(CLI::App* parent);
+Action AddSensorStatsCommand(CLI::App* parent);
 
 }  // namespace cogrec::app

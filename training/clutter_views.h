@@ -10,11 +10,8 @@
 #include "recognition/front_end.h"
 #include "recognition/segmentation_score.h"
 #include "sim/gl/gl_context.h"
+#include "sim/test_bench.h"
 #include "sim/world_config.h"
-
-namespace cogrec::sim {
-struct SimFrame;
-}
 
 namespace cogrec::training {
 
@@ -98,6 +95,13 @@ using ClutterViewSink =
     std::function<void(const ClutterScene& scene, const ClutterView& view,
                        const sim::SimFrame& frame, const std::vector<int>& truth,
                        const std::vector<std::vector<int>>& segments)>;
+
+// Renders view `index` of the generator (its world settled by the physics, drawn again when the
+// physics rejects it) from its base, tilted onto the table. Fills scene and tilt_rad when given.
+// Throws InputError for invalid files and GlContextError when the GL backend cannot start.
+sim::SimFrame RenderClutterView(const ClutterGenerator& generator, int index,
+                                const sim::TestBenchOptions& options, ClutterScene* scene = nullptr,
+                                double* tilt_rad = nullptr);
 
 // Renders params.views views (each its own world, settled by the physics) and scores the front
 // end's segments against the rendered labels. Throws InputError for invalid params or files.
