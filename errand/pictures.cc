@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "frame_io/preview.h"
+
 namespace cogrec::errand {
 namespace {
 
@@ -29,31 +31,14 @@ void Text(cv::Mat* image, const std::string& text, cv::Point at, const cv::Scala
 cv::Mat DrawSegments(const std::vector<std::uint8_t>& rgb, int width, int height,
                      const recognition::RecognitionResult& result, int highlight,
                      const std::string& highlight_label) {
-  const int W = width, H = height;
-  cv::Mat bgr;
-  cv::cvtColor(cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())), bgr,
-               cv::COLOR_RGB2BGR);
-  static const cv::Vec3b kPalette[] = {{255, 160, 0}, {0, 220, 0},   {255, 0, 200},
-                                       {0, 200, 255}, {255, 255, 0}, {120, 80, 255},
-                                       {0, 128, 255}, {200, 255, 120}};
   const std::vector<std::uint16_t>& seg = result.segments_image;
-  int lo_u = W, lo_v = H, hi_u = -1, hi_v = -1;
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const int k = seg[v * W + u];
-      if (k == 0) continue;
-      if (k == highlight) {
-        lo_u = std::min(lo_u, u), lo_v = std::min(lo_v, v);
-        hi_u = std::max(hi_u, u), hi_v = std::max(hi_v, v);
-      }
-      const bool edge = u == 0 || v == 0 || u == W - 1 || v == H - 1 || seg[v * W + u - 1] != k ||
-                        seg[v * W + u + 1] != k || seg[(v - 1) * W + u] != k ||
-                        seg[(v + 1) * W + u] != k;
-      cv::Vec3b& p = bgr.at<cv::Vec3b>(v, u);
-      const cv::Vec3b c = kPalette[(k - 1) % 8];
-      for (int ch = 0; ch < 3; ++ch) {
-        p[ch] = edge ? c[ch] : static_cast<std::uint8_t>((p[ch] + c[ch]) / 2);
-      }
+  cv::Mat bgr = SegmentIdsOverRgb(rgb, width, height, std::vector<int>(seg.begin(), seg.end()));
+  int lo_u = width, lo_v = height, hi_u = -1, hi_v = -1;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      if (highlight == 0 || seg[v * width + u] != highlight) continue;
+      lo_u = std::min(lo_u, u), lo_v = std::min(lo_v, v);
+      hi_u = std::max(hi_u, u), hi_v = std::max(hi_v, v);
     }
   }
   const CameraIntrinsics& K = result.observation.intrinsics;

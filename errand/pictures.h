@@ -15,8 +15,10 @@ namespace cogrec::errand {
 
 // Pictures for people, BGR, of what recognition saw and what the search believes.
 
-// The RGB image with every segment tinted and outlined, its id at its centroid, occlusion boundary
-// cells as red rings, and object `highlight` (0: none) boxed in yellow with `highlight_label`.
+// The RGB image with every segment tinted and outlined as SegmentIdsOverRgb draws them
+// (frame_io/preview.h, one palette for every segment picture), its id at its centroid, occlusion
+// boundary cells as red rings, and object `highlight` (0: none) boxed in yellow with
+// `highlight_label`.
 cv::Mat DrawSegments(const std::vector<std::uint8_t>& rgb, int width, int height,
                      const recognition::RecognitionResult& result, int highlight = 0,
                      const std::string& highlight_label = "");

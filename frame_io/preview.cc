@@ -1,6 +1,7 @@
 #include "frame_io/preview.h"
 
 #include <cmath>
+#include <unordered_map>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -19,28 +20,34 @@ void CaptionImage(cv::Mat* image, const std::string& text) {
               cv::LINE_AA);
 }
 
+cv::Vec3b IdColour(int id) {
+  // Hues a golden angle apart (68.75 of OpenCV's 180): the first eight ids at least 32 deg apart.
+  const int hue = static_cast<int>(std::lround(id * 68.75)) % 180;
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue, 200, 255));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr.at<cv::Vec3b>(0, 0);
+}
+
 cv::Mat IdFalseColour(const std::vector<int>& id_of_pixel, int width, int height) {
   cv::Mat colour(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
+  // Each id's colour once, not once a pixel.
+  std::unordered_map<int, cv::Vec3b> colour_of_id;
   for (int i = 0; i < width * height; ++i) {
     const int id = id_of_pixel[i];
     if (id == 0) continue;
-    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((id * 47) % 180, 200, 255));
-    cv::Mat out;
-    cv::cvtColor(hsv, out, cv::COLOR_HSV2BGR);
-    colour.at<cv::Vec3b>(i / width, i % width) = out.at<cv::Vec3b>(0, 0);
+    auto it = colour_of_id.find(id);
+    if (it == colour_of_id.end()) it = colour_of_id.emplace(id, IdColour(id)).first;
+    colour.at<cv::Vec3b>(i / width, i % width) = it->second;
   }
   return colour;
 }
 
-cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
-                        const std::vector<std::vector<int>>& segments) {
+cv::Mat SegmentIdsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
+                          const std::vector<int>& segment_of_pixel) {
   cv::Mat bgr;
   cv::cvtColor(cv::Mat(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())), bgr,
                cv::COLOR_RGB2BGR);
-  std::vector<int> segment_of_pixel(static_cast<std::size_t>(width) * height, 0);
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    for (const int i : segments[k]) segment_of_pixel[i] = static_cast<int>(k) + 1;
-  }
   const cv::Mat colour = IdFalseColour(segment_of_pixel, width, height);
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
@@ -60,6 +67,15 @@ cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int hei
     }
   }
   return bgr;
+}
+
+cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
+                        const std::vector<std::vector<int>>& segments) {
+  std::vector<int> segment_of_pixel(static_cast<std::size_t>(width) * height, 0);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    for (const int i : segments[k]) segment_of_pixel[i] = static_cast<int>(k) + 1;
+  }
+  return SegmentIdsOverRgb(rgb, width, height, segment_of_pixel);
 }
 
 cv::Mat DepthFalseColour(const RgbdFrame& frame) {

@@ -16,11 +16,18 @@ namespace cogrec {
 // there is no reading; BGR, on the RGB grid.
 cv::Mat DepthFalseColour(const RgbdFrame& frame);
 
+// The colour of id `id` (> 0) in IdFalseColour and the segment pictures: well-spread hues; BGR.
+cv::Vec3b IdColour(int id);
+
 // Per pixel (row-major, width x height) an id in its own colour, well-spread hues; black for 0.
 cv::Mat IdFalseColour(const std::vector<int>& id_of_pixel, int width, int height);
 
-// The RGB image (3 bytes a pixel, width x height) with each segment (pixel indices) tinted in
-// the colour IdFalseColour gives its number (1, 2, ...) and outlined; BGR.
+// The RGB image (3 bytes a pixel, width x height) with each pixel's segment (segment_of_pixel,
+// row-major, 0 = none) tinted in its IdColour and outlined in it; BGR.
+cv::Mat SegmentIdsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
+                          const std::vector<int>& segment_of_pixel);
+
+// SegmentIdsOverRgb with segment k + 1 made of the pixel indices segments[k].
 cv::Mat SegmentsOverRgb(const std::vector<std::uint8_t>& rgb, int width, int height,
                         const std::vector<std::vector<int>>& segments);
 

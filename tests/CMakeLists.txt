@@ -3,6 +3,7 @@
 # `fakenect` (replays a Kinect dump through Debian's fakenect), `ros` (a ROS master and a test robot),
 # `install` (an installed tree and a consumer project).
 add_subdirectory(core)
+add_subdirectory(frame_io)
 add_subdirectory(sim)
 add_subdirectory(search)
 add_subdirectory(recognition)
