@@ -12,6 +12,7 @@ add_executable(cogrec
   record_command.cc
   recognize_command.cc
   render_command.cc
+  rendered_views.cc
   run_command.cc
   scenario_options.cc
   sensor_stats_command.cc

@@ -13,6 +13,7 @@
 
 #include "app/commands.h"
 #include "app/json_file.h"
+#include "app/rendered_views.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "frame_io/preview.h"
@@ -32,10 +33,7 @@ namespace fs = std::filesystem;
 
 struct EvaluateSegmentationFlags {
   std::vector<std::string> mosd;
-  int rendered = 0;
-  std::string world = "worlds/homemate_room.yaml";
-  unsigned seed = 1;
-  sim::GlContextKind context = sim::GlContextKind::kOsmesa;
+  RenderedViewFlags views;
   recognition::SegmentationScoreParams score;
   bool per_scene = false;
   std::vector<std::string> set;
@@ -159,10 +157,7 @@ SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndPara
 std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& flags,
                                             const recognition::FrontEndParams& front_params,
                                             const fs::path& pictures) {
-  training::ClutterViewParams params;
-  params.views = flags.rendered;
-  params.seed = flags.seed;
-  params.context = flags.context;
+  const training::ClutterViewParams params = flags.views.Params();
   training::ClutterViewSink sink;
   if (!pictures.empty()) {
     sink = [&](const training::ClutterScene& scene, const training::ClutterView& view,
@@ -177,7 +172,7 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
                     view.pan_rad * 180.0 / M_PI, view.tilt_rad * 180.0 / M_PI, name.c_str());
       sim::WriteWorldFile(scene.world, (pictures / (name + ".world.yaml")).string(),
                           "cogrec evaluate-segmentation --rendered, seed " +
-                              std::to_string(flags.seed) + ", " + name + " (" +
+                              std::to_string(flags.views.seed) + ", " + name + " (" +
                               training::ToString(view.arrangement) + ")\nrender it again: " +
                               render);
       const CameraIntrinsics& K = frame.frame.rgb_intrinsics;
@@ -186,7 +181,7 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
     };
   }
   const std::vector<training::ClutterView> views = training::EvaluateClutterSegmentation(
-      sim::LoadWorldConfig(flags.world), params, front_params, sink);
+      sim::LoadWorldConfig(flags.views.world), params, front_params, sink);
   std::vector<SceneResult> results;
   for (const training::ClutterView& view : views) {
     results.push_back({"view" + std::to_string(view.index), training::ToString(view.arrangement),
@@ -209,7 +204,7 @@ nlohmann::json ScoreJson(const recognition::SegmentationScore& s) {
 
 int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   const recognition::SegmentationScoreParams& params = flags.score;
-  if (flags.mosd.empty() && flags.rendered == 0) {
+  if (flags.mosd.empty() && flags.views.rendered == 0) {
     throw InputError("give the scenes to score: --mosd PATH (real scenes) or --rendered N");
   }
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
@@ -223,7 +218,7 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     for (const fs::path& file : files) {
       scenes.push_back(ScoreMosdScene(file, front_params, params, pictures));
     }
-    if (flags.rendered > 0) {
+    if (flags.views.rendered > 0) {
       for (SceneResult& view : ScoreRenderedViews(flags, front_params, pictures)) {
         scenes.push_back(view);
       }
@@ -284,17 +279,11 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
   options->Repeated("--mosd", &flags->mosd,
                     "Real scenes with mOSD ground truth: a labelled organized PCD, or a folder "
                     "searched for *.pcd (such as ../shared/data/mOSD); repeatable");
-  options->Value("--rendered", &flags->rendered,
-                 "Also render this many randomized cluttered tables on the bench (3 to 15 objects "
-                 "apart, touching, one behind another, or cut by the image edge; one world a "
-                 "view) and score them against the rendered labels")
-      .AtLeast(0);
-  options->Value("--world", &flags->world,
-                 "World file whose room, first table, robot and lights the rendered views start "
-                 "from")
-      .ShowDefault();
-  options->Value("--seed", &flags->seed, "Seed of the rendered views").ShowDefault();
-  options->GlContext(&flags->context);
+  DeclareRenderedViewOptions(
+      options.get(), &flags->views,
+      "Also render this many randomized cluttered tables on the bench (3 to 15 objects apart, "
+      "touching, one behind another, or cut by the image edge; one world a view) and score them "
+      "against the rendered labels");
   options->Value("--min-iou", &flags->score.min_iou,
                  "An object is found when one segment covers it at this intersection over union")
       .ShowDefault()

@@ -174,19 +174,13 @@ NamedSet RenderedSet(const SensorStatsFlags& flags, const sensor_stats::SensorSt
 }
 
 int RunSensorStats(const SensorStatsFlags& flags) {
-  if (flags.views.rendered < 0) throw InputError("--rendered: must be 0 or more views");
   if (flags.inputs.empty() && flags.views.rendered == 0) {
     throw InputError("sensor-stats: give at least one NAME=PATH or --rendered N");
   }
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
-  if (flags.window_px < 3) {
-    throw InputError("--window: must be at least 3 pixels, got " + std::to_string(flags.window_px));
-  }
   sensor_stats::SensorStatsParams params;
   params.window_px = flags.window_px;
   params.max_lag_px = std::min(params.max_lag_px, flags.window_px - 1);
-  std::string error;
-  if (!params.IsValid(&error)) throw InputError("--window: " + error);
   std::vector<NamedSet> sets = ParseSets(flags.inputs);
   for (NamedSet& set : sets) {
     sensor_stats::SensorStatsAccumulator accumulator(params);
@@ -209,24 +203,27 @@ int RunSensorStats(const SensorStatsFlags& flags) {
 
 Action AddSensorStatsCommand(CLI::App* command) {
   auto flags = std::make_shared<SensorStatsFlags>();
-  command->add_option("sets", flags->inputs,
-                      "NAME=PATH (or PATH): an organized PCD, a frame directory of `cogrec "
-                      "render`, or a folder searched for both; a repeated NAME adds to its set");
-  AddRenderedViewOptions(command, &flags->views,
-                         "Also measure this many rendered views of randomized cluttered tables (as "
-                         "evaluate-segmentation --rendered draws them), as the set 'rendered'");
-  command->add_flag("--ideal", flags->ideal, "Render the views with every Kinect effect off");
-  command->add_option("--window", flags->window_px,
-                      "Side of the square windows local planes are fitted on [px]")
-      ->capture_default_str();
-  command->add_option("--json", flags->json, "Also write every statistic to this JSON file");
+  auto options = std::make_shared<CommandOptions>(command);
+  options->Repeated("sets", &flags->inputs,
+                    "NAME=PATH (or PATH): an organized PCD, a frame directory of `cogrec render`, "
+                    "or a folder searched for both; a repeated NAME adds to its set");
+  DeclareRenderedViewOptions(
+      options.get(), &flags->views,
+      "Also measure this many rendered views of randomized cluttered tables (as "
+      "evaluate-segmentation --rendered draws them), as the set 'rendered'");
+  options->Switch("--ideal", &flags->ideal, "Render the views with every Kinect effect off");
+  options->Value("--window", &flags->window_px,
+                 "Side of the square windows local planes are fitted on [px]")
+      .ShowDefault()
+      .AtLeast(3);
+  options->Value("--json", &flags->json, "Also write every statistic to this JSON file");
   command->footer(
       "Prints per set, side by side: the depth step (quantisation), the local-plane residual and "
       "its neighbour correlation and correlation length per 0.25 m range bin, holes on surfaces, "
       "flying pixels per 100 edge pixels, and the projector shadow's width against the width "
       "predicted from the 7.5 cm baseline; then each set's difference from the first in per cent. "
       "See docs/kinect_model.md for each definition.");
-  return [flags] { return RunSensorStats(*flags); };
+  return CheckedAction(options, [flags] { return RunSensorStats(*flags); });
 }
 
 }  // namespace cogrec::app

@@ -294,7 +294,7 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
       {"sensor-stats window too small", "sensor-stats --window 2 --rendered 1",
        "--window: must be"},
       {"sensor-stats negative views", "sensor-stats --rendered -3",
-       "--rendered: must be 0 or more"},
+       "^cogrec: --rendered: must be at least 0, got -3"},
       {"sensor-stats nothing to measure", "sensor-stats", "NAME=PATH or --rendered"},
       {"sensor-stats json folder missing",
        "sensor-stats --rendered 1 --json " + (dir_ / "no_dir" / "s.json").string(),

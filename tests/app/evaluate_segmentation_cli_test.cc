@@ -105,5 +105,36 @@ TEST_F(EvaluateSegmentationCliTest, AnUnwritablePictureFolderIsOneLineAndLeavesN
   EXPECT_FALSE(fs::exists(pictures));
 }
 
+// The lines of `help` that describe `flag` (its line and the wrapped lines after it).
+std::string HelpOf(const std::string& help, const std::string& flag) {
+  const std::size_t at = help.find("  " + flag + " ");
+  if (at == std::string::npos) return "";
+  std::size_t end = help.find("\n  -", at + 1);
+  return help.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+// sensor-stats declares the rendered views' flags with evaluate-segmentation's declaration: the
+// same help, range and error for each.
+TEST_F(EvaluateSegmentationCliTest, SensorStatsSharesTheRenderedViewFlags) {
+  const RunResult segmentation = RunCogrec("evaluate-segmentation --help");
+  const RunResult sensor = RunCogrec("sensor-stats --help");
+  ASSERT_EQ(segmentation.status, 0);
+  ASSERT_EQ(sensor.status, 0);
+  for (const char* flag : {"--world", "--seed", "--context"}) {
+    const std::string help = HelpOf(sensor.stdout_text, flag);
+    EXPECT_FALSE(help.empty()) << flag << "\n" << sensor.stdout_text;
+    EXPECT_EQ(help, HelpOf(segmentation.stdout_text, flag)) << flag;
+  }
+  EXPECT_NE(HelpOf(sensor.stdout_text, "--rendered").find("at least 0"), std::string::npos)
+      << sensor.stdout_text;
+  for (const char* command : {"evaluate-segmentation", "sensor-stats"}) {
+    const RunResult bad = RunCogrec(std::string(command) + " --rendered 1 --context vulkan");
+    EXPECT_EQ(bad.status, 1) << command;
+    EXPECT_EQ(bad.stderr_text,
+              "cogrec: --context: unknown GL context 'vulkan' (valid: osmesa, egl)\n")
+        << command;
+  }
+}
+
 }  // namespace
 }  // namespace cogrec
