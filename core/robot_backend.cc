@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/input_error.h"
 
@@ -17,6 +18,18 @@ std::string Degrees(double rad) {
 }
 
 }  // namespace
+
+bool MotionTimeouts::IsValid(std::string* error) const {
+  for (const auto& [name, value] : {std::pair{"move_s", move_s}, std::pair{"head_s", head_s}}) {
+    if (!(value > 0.0)) {
+      char text[96];
+      std::snprintf(text, sizeof(text), "%s: must be positive, got %g", name, value);
+      *error = text;
+      return false;
+    }
+  }
+  return true;
+}
 
 bool HeadLimits::Contains(double pan_rad, double tilt_rad) const {
   return pan_rad >= pan_min_rad - kLimitSlackRad && pan_rad <= pan_max_rad + kLimitSlackRad &&

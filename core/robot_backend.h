@@ -63,6 +63,17 @@ struct CaptureResult {
 };
 const char* ToString(CaptureResult::Status status);
 
+// How long the robot's motions may take [s]: a base goal is cancelled after move_s, the head is
+// given head_s to settle. A scenario's hw block sets them (timeouts.move_s, timeouts.head_s); the
+// bench runs with these defaults on its simulated clock.
+struct MotionTimeouts {
+  double move_s = 120.0;
+  double head_s = 10.0;
+
+  // Error names the field as the hw block's timeouts spell it ("head_s: must be positive, got 0").
+  bool IsValid(std::string* error) const;
+};
+
 // Where the base should go. A robot with its own planner (move_base) drives there its own way;
 // the simulated one follows the search's path through via_xy_W.
 struct MoveGoal {
@@ -71,7 +82,7 @@ struct MoveGoal {
   // position not included; may be empty.
   std::vector<Eigen::Vector2d> via_xy_W;
   // The motion is cancelled after this long [s] and ends as kTimedOut.
-  double timeout_s = 120.0;
+  double timeout_s = MotionTimeouts{}.move_s;
 };
 
 // How a motion ended: move_base's (actionlib's) terminal states, and our own timeout. A blocked

@@ -133,7 +133,7 @@ class ErrandRun {
     next_ = ErrandStep{};
     step.pose = static_cast<int>(result_.steps.size()) + 1;
     const HeadResult head =
-        robot_.SetPanTilt(action.pan_rad, action.tilt_rad, params_.head_timeout_s);
+        robot_.SetPanTilt(action.pan_rad, action.tilt_rad, params_.timeouts.head_s);
     if (head.status != HeadResult::Status::kReached) step.head = head.message;
     step.base = robot_.base_pose();
     step.pan_rad = head.pan_rad;
@@ -196,7 +196,7 @@ class ErrandRun {
       MoveGoal goal;
       goal.pose = plan.action.base;
       goal.via_xy_W = Corners(search_.grid(), plan);
-      goal.timeout_s = params_.move_timeout_s;
+      goal.timeout_s = params_.timeouts.move_s;
       const MoveResult move = robot_.MoveBase(goal);
       next_.travel_m += move.travel_m;
       next_.motion_s += move.duration_s;
@@ -248,8 +248,8 @@ bool ErrandParams::IsValid(std::string* error) const {
     *error = "max_motion_failures: must be at least 1";
     return false;
   }
-  if (!(move_timeout_s > 0.0) || !(head_timeout_s > 0.0)) {
-    *error = "move_timeout_s, head_timeout_s: must be positive";
+  if (!timeouts.IsValid(error)) {
+    *error = "timeouts." + *error;
     return false;
   }
   if (max_capture_retries < 0) {

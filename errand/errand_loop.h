@@ -40,9 +40,8 @@ struct ErrandParams {
   // Base motions that may fail (aborted, rejected, preempted or timed out) before the run ends;
   // after each the search leaves that pose out and takes the next best one.
   int max_motion_failures = 3;
-  // A base goal is cancelled after this long, the head given this long to settle [s].
-  double move_timeout_s = 120.0;
-  double head_timeout_s = 10.0;
+  // How long a base goal and the head's settling may take.
+  MotionTimeouts timeouts;
   // Dropped frames retried per look before the run ends with the camera failed.
   int max_capture_retries = 2;
 

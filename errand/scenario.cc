@@ -31,6 +31,12 @@ void ReadBackend(const YamlReader& top, Scenario* scenario) {
 
 }  // namespace
 
+ErrandParams ErrandParamsOf(const Scenario& scenario) {
+  ErrandParams params;
+  if (scenario.hw) params.timeouts = scenario.hw->motion_timeouts;
+  return params;
+}
+
 Scenario LoadScenario(const std::string& path) {
   const YamlReader top = YamlReader::LoadFile(path);
   Scenario scenario;

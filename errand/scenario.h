@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "errand/errand_loop.h"
 #include "hw/hw_params.h"
 #include "recognition/recognizer.h"
 #include "search/search_params.h"
@@ -34,6 +35,10 @@ struct Scenario {
 std::string DefaultDetectionModelPath();
 // The object models the build trains (`ninja -C build object_models`), used when none are given.
 std::string DefaultObjectModelsPath();
+
+// The errand loop's params for `scenario`: its hw block's motion timeouts on the robot, the
+// defaults on the bench.
+ErrandParams ErrandParamsOf(const Scenario& scenario);
 
 // Loads and validates a scenario and the world it names. Throws InputError naming the file, the
 // key and the rule (unknown key, unknown target or planner, missing world file, ...) before

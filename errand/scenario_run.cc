@@ -324,11 +324,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunRobot run_robot(scenario, options, outcome.seed);
   RobotBackend& robot = *run_robot.backend;
   inputs.camera = CameraModelOf(run_robot.kinematics(), robot);
-  ErrandParams errand_params;
-  if (scenario.hw) {
-    errand_params.move_timeout_s = scenario.hw->move_timeout_s;
-    errand_params.head_timeout_s = scenario.hw->head_timeout_s;
-  }
+  const ErrandParams errand_params = ErrandParamsOf(scenario);
   const BasePose2d start_pose = robot.base_pose();
   sim::TestBench* bench = run_robot.bench.get();
 

@@ -19,9 +19,10 @@ bool HwBackendParams::IsValid(std::string* error) const {
     *error = "camera_topics.max_skew_s: must be positive";
   } else if (!(min_range_m > 0.0 && max_range_m > min_range_m)) {
     *error = "range_m: must be two numbers 0 < min < max";
-  } else if (!(connect_timeout_s > 0.0 && capture_timeout_s > 0.0 && transform_timeout_s > 0.0 &&
-               move_timeout_s > 0.0 && head_timeout_s > 0.0)) {
+  } else if (!(connect_timeout_s > 0.0 && capture_timeout_s > 0.0 && transform_timeout_s > 0.0)) {
     *error = "timeouts: each must be positive";
+  } else if (!motion_timeouts.IsValid(error)) {
+    *error = "timeouts." + *error;
   } else if (freenect_device_index < 0) {
     *error = "freenect.device_index: must be zero or positive";
   } else {
@@ -98,8 +99,8 @@ HwBackendParams ReadHwBackendParams(const YamlReader& hw) {
   p.connect_timeout_s = Positive(timeouts, "connect_s", p.connect_timeout_s);
   p.capture_timeout_s = Positive(timeouts, "capture_s", p.capture_timeout_s);
   p.transform_timeout_s = Positive(timeouts, "transform_s", p.transform_timeout_s);
-  p.move_timeout_s = Positive(timeouts, "move_s", p.move_timeout_s);
-  p.head_timeout_s = Positive(timeouts, "head_s", p.head_timeout_s);
+  p.motion_timeouts.move_s = Positive(timeouts, "move_s", p.motion_timeouts.move_s);
+  p.motion_timeouts.head_s = Positive(timeouts, "head_s", p.motion_timeouts.head_s);
   timeouts.Finish();
   hw.Finish();
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "core/robot_backend.h"
 #include "core/yaml_reader.h"
 
 namespace cogrec::hw {
@@ -51,12 +52,12 @@ struct HwBackendParams {
   double min_range_m = 0.8;
   double max_range_m = 4.0;
   // Timeouts [s]: the master, action server and first camera_info at start; a capture; a TF
-  // lookup; a base goal; the head's settling.
+  // lookup.
   double connect_timeout_s = 5.0;
   double capture_timeout_s = 2.0;
   double transform_timeout_s = 1.0;
-  double move_timeout_s = 120.0;
-  double head_timeout_s = 10.0;
+  // A base goal and the head's settling (timeouts.move_s, head_s): the errand loop applies them.
+  MotionTimeouts motion_timeouts;
 
   // Error names the key as the scenario's hw block spells it and the rule.
   bool IsValid(std::string* error) const;

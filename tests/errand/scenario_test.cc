@@ -82,6 +82,28 @@ TEST_F(ScenarioFileTest, BackendHwReadsTheHwBlockOrSaysTheBuildHasNoRos) {
   EXPECT_DOUBLE_EQ(scenario.hw->capture_timeout_s, 3.0);
 }
 
+// The hw block's move and head timeouts are the errand loop's: one struct, one default, one rule.
+TEST_F(ScenarioFileTest, HwMotionTimeoutsReachTheErrandLoop) {
+  const Scenario sim = LoadScenario((kSource / "scenarios/paper_case_study.yaml").string());
+  EXPECT_DOUBLE_EQ(ErrandParamsOf(sim).timeouts.move_s, MotionTimeouts{}.move_s);
+  EXPECT_DOUBLE_EQ(ErrandParamsOf(sim).timeouts.head_s, MotionTimeouts{}.head_s);
+  EXPECT_DOUBLE_EQ(MoveGoal{}.timeout_s, MotionTimeouts{}.move_s);
+
+  ErrandParams params;
+  params.timeouts.head_s = 0.0;
+  std::string error;
+  EXPECT_FALSE(params.IsValid(&error));
+  EXPECT_EQ(error, "timeouts.head_s: must be positive, got 0");
+
+  if (!hw::HwBackendBuilt()) GTEST_SKIP() << "this build has no ROS backend";
+  const std::string head = "world: WORLDS/homemate_room.yaml\ntarget: yellow_cup\nbackend: hw\n";
+  const Scenario robot = LoadScenario(Write(head + "hw: {timeouts: {move_s: 30, head_s: 4}}\n"));
+  EXPECT_DOUBLE_EQ(ErrandParamsOf(robot).timeouts.move_s, 30.0);
+  EXPECT_DOUBLE_EQ(ErrandParamsOf(robot).timeouts.head_s, 4.0);
+  const std::string path = Write(head + "hw: {timeouts: {head_s: -1}}\n");
+  EXPECT_EQ(ErrorOf(path), path + ": hw.timeouts.head_s: must be a positive number, got -1");
+}
+
 TEST_F(ScenarioFileTest, HwBlockErrorsNameTheKey) {
   if (!hw::HwBackendBuilt()) GTEST_SKIP() << "this build has no ROS backend";
   const std::string head = "world: WORLDS/homemate_room.yaml\ntarget: yellow_cup\nbackend: hw\n";
