@@ -148,7 +148,8 @@ TEST_F(RosBackendTest, TheCaseStudyThroughRosFindsTheCupAsTheSimDoes) {
   EXPECT_EQ(result["poses"], 2) << "the sim finds it at pose 2";
   EXPECT_EQ(result["backend"], "hw");
   EXPECT_TRUE(result["truth_m"].is_null()) << "no ground truth on the robot";
-  // The cup's estimate where the sim's run puts it (README: (1.100, 1.798, 0.779) m).
+  // The cup's estimate within 1 cm of where the sim's own run of the case study puts it (the
+  // README's printout); the last digits move with the models, the tolerance does not.
   const nlohmann::json& estimate = result["estimate_m"];
   EXPECT_NEAR(estimate[0].get<double>(), 1.100, 0.01);
   EXPECT_NEAR(estimate[1].get<double>(), 1.798, 0.01);
