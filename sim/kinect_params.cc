@@ -1,6 +1,9 @@
 #include "sim/kinect_params.h"
 
+#include <functional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/yaml_reader.h"
 
@@ -13,79 +16,124 @@ std::string Format(double value) {
   return out.str();
 }
 
-int PositiveInteger(const YamlReader& reader, const std::string& key, int fallback) {
-  const int value = reader.Integer(key, fallback);
-  if (value <= 0) reader.Fail(key, "must be a positive whole number, got " + std::to_string(value));
-  return value;
+// One field's rule: a test of its value and the rule as the message states it.
+struct Rule {
+  const char* field;
+  double value;
+  std::function<bool(double)> holds;
+  std::string rule;
+};
+
+Rule Positive(const char* field, double value) {
+  return {field, value, [](double v) { return v > 0.0; }, "must be a positive number"};
 }
 
-// A number in (min, max].
-double InRange(const YamlReader& reader, const std::string& key, double fallback, double min,
-               double max) {
-  const double value = reader.Number(key, fallback);
-  if (!(value > min && value <= max)) {
-    reader.Fail(key, "must be in (" + Format(min) + ", " + Format(max) + "], got " + Format(value));
-  }
-  return value;
+Rule NonNegative(const char* field, double value) {
+  return {field, value, [](double v) { return v >= 0.0; }, "must be zero or positive"};
 }
 
-void RequireLess(const YamlReader& reader, const std::string& min_key, double min,
-                 const std::string& max_key, double max) {
-  if (!(min < max)) {
-    reader.Fail(max_key, "must be greater than " + min_key + " (" + Format(min) + "), got " +
-                             Format(max));
-  }
+// In (min, max].
+Rule InRange(const char* field, double value, double min, double max) {
+  return {field, value, [min, max](double v) { return v > min && v <= max; },
+          "must be in (" + Format(min) + ", " + Format(max) + "]"};
+}
+
+// Above the field `min_field`, whose value is `min`.
+Rule Above(const char* field, double value, const char* min_field, double min) {
+  return {field, value, [min](double v) { return v > min; },
+          std::string("must be greater than ") + min_field + " (" + Format(min) + ")"};
 }
 
 }  // namespace
 
+bool KinectParams::IsValid(std::string* error) const {
+  const std::vector<Rule> rules = {
+      {"width", double(width), [](double v) { return v > 0.0; }, "must be a positive whole number"},
+      {"height", double(height), [](double v) { return v > 0.0; },
+       "must be a positive whole number"},
+      Positive("frame_rate_hz", frame_rate_hz),
+      Positive("depth_focal_px", depth_focal_px),
+      Positive("rgb_focal_px", rgb_focal_px),
+      Positive("min_range_m", min_range_m),
+      Positive("max_range_m", max_range_m),
+      Above("max_range_m", max_range_m, "min_range_m", min_range_m),
+      Positive("near_min_range_m", near_min_range_m),
+      Positive("near_max_range_m", near_max_range_m),
+      Above("near_max_range_m", near_max_range_m, "near_min_range_m", near_min_range_m),
+      Positive("baseline_m", baseline_m),
+      Positive("disparity_subpixels", disparity_subpixels),
+      // The raw disparity is an 11-bit number.
+      InRange("disparity_offset", disparity_offset, 0.0, 2047.0),
+      NonNegative("axial_noise_a_m", axial_noise_a_m),
+      NonNegative("axial_noise_b", axial_noise_b),
+      NonNegative("axial_noise_c_m", axial_noise_c_m),
+      NonNegative("axial_noise_grazing", axial_noise_grazing),
+      NonNegative("disparity_noise_px", disparity_noise_px),
+      InRange("disparity_noise_correlation_px", disparity_noise_correlation_px, 0.0, 10.0),
+      NonNegative("lateral_noise_a_px", lateral_noise_a_px),
+      NonNegative("lateral_noise_b_px", lateral_noise_b_px),
+      InRange("max_incidence_deg", max_incidence_deg, 0.0, 90.0),
+      InRange("rgb_target_level", rgb_target_level, 0.0, 1.0),
+      {"rgb_max_gain", rgb_max_gain, [](double v) { return v >= 1.0; }, "must be at least 1"},
+      NonNegative("rgb_shot_noise", rgb_shot_noise),
+      NonNegative("rgb_read_noise", rgb_read_noise),
+      Positive("rgb_gamma", rgb_gamma),
+  };
+  for (const Rule& rule : rules) {
+    // NaN fails every rule.
+    if (!rule.holds(rule.value)) {
+      *error = std::string(rule.field) + ": " + rule.rule + ", got " + Format(rule.value);
+      return false;
+    }
+  }
+  return true;
+}
+
 void ReadKinectParams(const YamlReader& reader, KinectParams* params) {
   KinectParams& p = *params;
-  p.width = PositiveInteger(reader, "width", p.width);
-  p.height = PositiveInteger(reader, "height", p.height);
-  p.frame_rate_hz = reader.PositiveNumber("frame_rate_hz", p.frame_rate_hz);
-  p.depth_focal_px = reader.PositiveNumber("depth_focal_px", p.depth_focal_px);
-  p.rgb_focal_px = reader.PositiveNumber("rgb_focal_px", p.rgb_focal_px);
+  p.width = reader.Integer("width", p.width);
+  p.height = reader.Integer("height", p.height);
+  p.frame_rate_hz = reader.Number("frame_rate_hz", p.frame_rate_hz);
+  p.depth_focal_px = reader.Number("depth_focal_px", p.depth_focal_px);
+  p.rgb_focal_px = reader.Number("rgb_focal_px", p.rgb_focal_px);
 
   p.near_mode = reader.Bool("near_mode", p.near_mode);
-  p.min_range_m = reader.PositiveNumber("min_range_m", p.min_range_m);
-  p.max_range_m = reader.PositiveNumber("max_range_m", p.max_range_m);
-  p.near_min_range_m = reader.PositiveNumber("near_min_range_m", p.near_min_range_m);
-  p.near_max_range_m = reader.PositiveNumber("near_max_range_m", p.near_max_range_m);
+  p.min_range_m = reader.Number("min_range_m", p.min_range_m);
+  p.max_range_m = reader.Number("max_range_m", p.max_range_m);
+  p.near_min_range_m = reader.Number("near_min_range_m", p.near_min_range_m);
+  p.near_max_range_m = reader.Number("near_max_range_m", p.near_max_range_m);
 
-  p.baseline_m = reader.PositiveNumber("baseline_m", p.baseline_m);
-  p.disparity_subpixels = reader.PositiveNumber("disparity_subpixels", p.disparity_subpixels);
-  // The raw disparity is an 11-bit number.
-  p.disparity_offset = InRange(reader, "disparity_offset", p.disparity_offset, 0.0, 2047.0);
+  p.baseline_m = reader.Number("baseline_m", p.baseline_m);
+  p.disparity_subpixels = reader.Number("disparity_subpixels", p.disparity_subpixels);
+  p.disparity_offset = reader.Number("disparity_offset", p.disparity_offset);
 
-  p.axial_noise_a_m = reader.NonNegativeNumber("axial_noise_a_m", p.axial_noise_a_m);
-  p.axial_noise_b = reader.NonNegativeNumber("axial_noise_b", p.axial_noise_b);
-  p.axial_noise_c_m = reader.NonNegativeNumber("axial_noise_c_m", p.axial_noise_c_m);
-  p.axial_noise_grazing = reader.NonNegativeNumber("axial_noise_grazing", p.axial_noise_grazing);
-  p.disparity_noise_px = reader.NonNegativeNumber("disparity_noise_px", p.disparity_noise_px);
+  p.axial_noise_a_m = reader.Number("axial_noise_a_m", p.axial_noise_a_m);
+  p.axial_noise_b = reader.Number("axial_noise_b", p.axial_noise_b);
+  p.axial_noise_c_m = reader.Number("axial_noise_c_m", p.axial_noise_c_m);
+  p.axial_noise_grazing = reader.Number("axial_noise_grazing", p.axial_noise_grazing);
+  p.disparity_noise_px = reader.Number("disparity_noise_px", p.disparity_noise_px);
   p.disparity_noise_correlation_px =
-      InRange(reader, "disparity_noise_correlation_px", p.disparity_noise_correlation_px, 0.0, 10.0);
-  p.lateral_noise_a_px = reader.NonNegativeNumber("lateral_noise_a_px", p.lateral_noise_a_px);
-  p.lateral_noise_b_px = reader.NonNegativeNumber("lateral_noise_b_px", p.lateral_noise_b_px);
-  p.max_incidence_deg =
-      InRange(reader, "max_incidence_deg", p.max_incidence_deg, 0.0, 90.0);
+      reader.Number("disparity_noise_correlation_px", p.disparity_noise_correlation_px);
+  p.lateral_noise_a_px = reader.Number("lateral_noise_a_px", p.lateral_noise_a_px);
+  p.lateral_noise_b_px = reader.Number("lateral_noise_b_px", p.lateral_noise_b_px);
+  p.max_incidence_deg = reader.Number("max_incidence_deg", p.max_incidence_deg);
 
-  p.rgb_target_level = InRange(reader, "rgb_target_level", p.rgb_target_level, 0.0, 1.0);
+  p.rgb_target_level = reader.Number("rgb_target_level", p.rgb_target_level);
   p.rgb_max_gain = reader.Number("rgb_max_gain", p.rgb_max_gain);
-  if (p.rgb_max_gain < 1.0) {
-    reader.Fail("rgb_max_gain", "must be at least 1, got " + Format(p.rgb_max_gain));
-  }
-  p.rgb_shot_noise = reader.NonNegativeNumber("rgb_shot_noise", p.rgb_shot_noise);
-  p.rgb_read_noise = reader.NonNegativeNumber("rgb_read_noise", p.rgb_read_noise);
-  p.rgb_gamma = reader.PositiveNumber("rgb_gamma", p.rgb_gamma);
+  p.rgb_shot_noise = reader.Number("rgb_shot_noise", p.rgb_shot_noise);
+  p.rgb_read_noise = reader.Number("rgb_read_noise", p.rgb_read_noise);
+  p.rgb_gamma = reader.Number("rgb_gamma", p.rgb_gamma);
 
   p.ideal = reader.Bool("ideal", p.ideal);
+  // Before the rules, so that a misspelt key is reported as unknown first.
   reader.Finish();
 
-  // After Finish, so that a misspelt range key is reported as unknown first.
-  RequireLess(reader, "min_range_m", p.min_range_m, "max_range_m", p.max_range_m);
-  RequireLess(reader, "near_min_range_m", p.near_min_range_m, "near_max_range_m",
-              p.near_max_range_m);
+  std::string error;
+  if (!p.IsValid(&error)) {
+    // IsValid names the field as the key is spelt: report it under that key.
+    const std::size_t colon = error.find(": ");
+    reader.Fail(error.substr(0, colon), error.substr(colon + 2));
+  }
 }
 
 }  // namespace cogrec::sim

@@ -58,9 +58,14 @@ struct KinectParams {
 
   double MinRangeM() const { return near_mode ? near_min_range_m : min_range_m; }
   double MaxRangeM() const { return near_mode ? near_max_range_m : max_range_m; }
+
+  // Error names the field (as the world file's kinect keys spell it) and the rule it broke:
+  // "max_incidence_deg: must be in (0, 90], got 95".
+  bool IsValid(std::string* error) const;
 };
 
-// Reads `kinect:` overrides into `params` (keys as the members above); unknown keys are errors.
+// Reads `kinect:` overrides into `params` (keys as the members above) and checks them with
+// KinectParams::IsValid; unknown keys and broken rules throw InputError naming the file and key.
 void ReadKinectParams(const YamlReader& reader, KinectParams* params);
 
 }  // namespace cogrec::sim

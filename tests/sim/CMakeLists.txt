@@ -4,6 +4,7 @@ cogrec_add_test(NAME world_config_test SOURCES world_config_test.cc LIBS cogrec_
 cogrec_add_test(NAME robot_model_test SOURCES robot_model_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME physics_world_test SOURCES physics_world_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME kinect_model_test SOURCES kinect_model_test.cc LIBS cogrec_sim)
+cogrec_add_test(NAME kinect_params_test SOURCES kinect_params_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME parallel_rows_test SOURCES parallel_rows_test.cc LIBS Threads::Threads)
 cogrec_add_test(NAME renderer_test SOURCES renderer_test.cc LIBS cogrec_sim)
 add_dependencies(mesh_test cogrec_make_models)
