@@ -132,7 +132,8 @@ struct Task {
 
 std::string TaskLine(const Task& task) {
   std::string line = std::to_string(task.world);
-  for (int p : task.planners) line += " " + std::to_string(p);
+  // Appended piece by piece: `" " + std::to_string(p)` trips GCC 12's false -Wrestrict.
+  for (int p : task.planners) line.append(" ").append(std::to_string(p));
   return line + "\n";
 }
 
