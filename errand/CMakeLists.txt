@@ -15,7 +15,7 @@ target_include_directories(cogrec_errand PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec_errand
   PUBLIC cogrec_errand_loop cogrec_core cogrec_search cogrec_sim cogrec_frame_io cogrec_hw_params
     nlohmann_json::nlohmann_json ${OpenCV_LIBS}
-  PRIVATE cogrec_hw)
+  PRIVATE cogrec_hw cogrec_yaml)
 target_compile_definitions(cogrec_errand PRIVATE
   COGREC_DEFAULT_DETECTION_MODEL="${PROJECT_SOURCE_DIR}/search/detection_model.yaml"
   COGREC_DEFAULT_OBJECT_MODELS="${CMAKE_BINARY_DIR}/models/object_models.json")

@@ -17,7 +17,7 @@ target_link_libraries(cogrec_hw_freenect PUBLIC cogrec_hw_kinect
 # are there, as scripts/install-deps installs them). cogrec_hw_params: a scenario's hw block;
 # cogrec_hw: MakeHwBackend, which says so when ROS was not found.
 add_library(cogrec_hw_params hw_params.cc)
-target_link_libraries(cogrec_hw_params PUBLIC cogrec_core)
+target_link_libraries(cogrec_hw_params PUBLIC cogrec_core cogrec_yaml)
 
 option(COGREC_WITH_ROS "Build the ROS 1 backend when ROS 1 is found" ON)
 if(COGREC_WITH_ROS)

@@ -4,11 +4,15 @@
 #include <string>
 #include <vector>
 
-#include "core/yaml_reader.h"
 #include "search/action_space.h"
 #include "search/belief_update.h"
 #include "search/occlusion.h"
 #include "search/search_space.h"
+
+namespace cogrec {
+// core/yaml_reader.h (cogrec_yaml), which search links privately: its headers need no yaml-cpp.
+class YamlReader;
+}  // namespace cogrec
 
 namespace cogrec::search {
 

@@ -34,5 +34,5 @@ add_library(cogrec_sim
 target_include_directories(cogrec_sim PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(cogrec_sim
   PUBLIC cogrec_core cogrec_glad
-  PRIVATE Threads::Threads PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
+  PRIVATE cogrec_yaml Threads::Threads PkgConfig::OSMESA PkgConfig::EGL ${BULLET_LIBRARIES} assimp::assimp
           urdfdom::urdfdom_model ${OpenCV_LIBS})

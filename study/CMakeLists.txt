@@ -25,5 +25,5 @@ add_library(cogrec_study
 )
 target_include_directories(cogrec_study PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cogrec_study
-  PUBLIC cogrec_errand cogrec_sim cogrec_search nlohmann_json::nlohmann_json
+  PUBLIC cogrec_errand cogrec_sim cogrec_search cogrec_yaml nlohmann_json::nlohmann_json
   PRIVATE cogrec_training cogrec_study_report)

@@ -1,5 +1,5 @@
 cogrec_add_test(NAME catalogue_test SOURCES catalogue_test.cc LIBS cogrec_sim)
-cogrec_add_test(NAME mesh_test SOURCES mesh_test.cc LIBS cogrec_sim ${OpenCV_LIBS})
+cogrec_add_test(NAME mesh_test SOURCES mesh_test.cc LIBS cogrec_sim yaml-cpp ${OpenCV_LIBS})
 cogrec_add_test(NAME world_config_test SOURCES world_config_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME robot_model_test SOURCES robot_model_test.cc LIBS cogrec_sim)
 cogrec_add_test(NAME physics_world_test SOURCES physics_world_test.cc LIBS cogrec_sim)

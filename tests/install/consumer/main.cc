@@ -7,6 +7,13 @@
 #include "recognition/cloud_io.h"
 #include "search/action_space.h"
 #include "search/camera_model.h"
+#include "search/detection_model.h"
+#include "search/search_params.h"
+
+// The search's headers, its params and detection table included, do not pull in yaml-cpp.
+#ifdef YAML_H_62B23520_7C8E_11DE_8A39_0800200C9A66
+#error "search's public headers include yaml-cpp"
+#endif
 
 int main() {
   cogrec::RgbdFrame frame;
