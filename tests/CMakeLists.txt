@@ -1,7 +1,8 @@
 # Tests mirror the source tree: tests/core for core/, tests/sim for sim/, ...
 # Labels: `slow` (renders or simulates for more than a few seconds), `real_data` (reads ../shared),
 # `fakenect` (replays a Kinect dump through Debian's fakenect), `ros` (a ROS master and a test robot),
-# `install` (an installed tree and a consumer project).
+# `install` (an installed tree and a consumer project), `determinism` (the same input repeated, on
+# both GL contexts and with one or two study workers: byte-identical results, timings aside).
 add_subdirectory(core)
 add_subdirectory(frame_io)
 add_subdirectory(sim)

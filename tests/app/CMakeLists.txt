@@ -24,3 +24,7 @@ cogrec_add_test(NAME evaluate_segmentation_cli_test SOURCES evaluate_segmentatio
 add_dependencies(evaluate_segmentation_cli_test cogrec)
 cogrec_add_test(NAME command_options_test SOURCES command_options_test.cc
   LIBS cogrec_command_options)
+# The determinism matrix: runs and studies repeated, across contexts and --jobs (about 40 s).
+cogrec_add_test(NAME determinism_test SOURCES determinism_test.cc
+  LIBS nlohmann_json::nlohmann_json LABELS slow determinism)
+add_dependencies(determinism_test cogrec object_models)

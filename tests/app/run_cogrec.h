@@ -11,6 +11,8 @@
 #include <iterator>
 #include <string>
 
+#include <gtest/gtest.h>
+
 namespace cogrec::testing {
 
 struct RunResult {
@@ -39,6 +41,17 @@ inline RunResult RunCogrec(const std::string& args) {
   result.stderr_text.assign(std::istreambuf_iterator<char>(in), {});
   std::filesystem::remove(err);
   return result;
+}
+
+// A fresh, empty directory for the running test, TMP/PREFIX_PID_TEST (the caller removes it).
+inline std::filesystem::path FreshTestDir(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (prefix + "_" + std::to_string(::getpid()) + "_" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace cogrec::testing

@@ -16,12 +16,14 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_cogrec.h"
+#include "tests/study/study_trials.h"
 
 namespace cogrec::study {
 namespace {
 
 namespace fs = std::filesystem;
 using cogrec::testing::RunCogrec;
+using cogrec::testing::TrialsWithoutTimings;
 
 const std::string kStudy = "tests/study/data/tiny_study.yaml";
 
@@ -30,24 +32,6 @@ fs::path TempDir(const std::string& name) {
                        ("cogrec_study_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
-}
-
-// The trials of a directory by trial index, without their timings (the only values that differ
-// from run to run); every line must be whole and every trial appear once.
-std::map<int, std::string> Trials(const fs::path& dir) {
-  std::ifstream in(dir / "trials.jsonl");
-  std::map<int, std::string> trials;
-  for (std::string line; std::getline(in, line);) {
-    nlohmann::json trial = nlohmann::json::parse(line);
-    for (const char* timing :
-         {"wall_time_s", "world_time_s", "capture_s", "recognition_s", "planning_s"}) {
-      trial.erase(timing);
-    }
-    const int index = trial["trial"].get<int>();
-    EXPECT_EQ(trials.count(index), 0u) << "trial " << index << " appears twice in " << dir;
-    trials[index] = trial.dump();
-  }
-  return trials;
 }
 
 int CompleteLines(const fs::path& file) {
@@ -59,7 +43,7 @@ int CompleteLines(const fs::path& file) {
 std::map<int, std::string> RunWhole(const fs::path& out) {
   const auto run = RunCogrec("study " + kStudy + " --out " + out.string() + " --jobs 2 --quiet");
   EXPECT_EQ(run.status, 0) << run.stderr_text;
-  return Trials(out);
+  return TrialsWithoutTimings(out);
 }
 
 TEST(StudyCli, KilledWithItsProcessGroupAndResumedEqualsAnUninterruptedRun) {
@@ -99,7 +83,7 @@ TEST(StudyCli, KilledWithItsProcessGroupAndResumedEqualsAnUninterruptedRun) {
   const auto resumed =
       RunCogrec("study " + kStudy + " --out " + killed.string() + " --jobs 2 --resume --quiet");
   ASSERT_EQ(resumed.status, 0) << resumed.stderr_text;
-  EXPECT_EQ(Trials(killed), expected);
+  EXPECT_EQ(TrialsWithoutTimings(killed), expected);
 
   // Resuming a finished study runs nothing and changes nothing.
   const auto idle =
@@ -121,12 +105,12 @@ TEST(StudyCli, ThreeShardsMergedEqualTheUnshardedRunAndAWorldFileRerunsItsTrial)
     const auto run = RunCogrec("study " + kStudy + " --out " + dir.string() + " --shard " +
                                std::to_string(i) + "/3 --quiet");
     ASSERT_EQ(run.status, 0) << run.stderr_text;
-    EXPECT_EQ(Trials(dir).size(), 4u) << "shard " << i;
+    EXPECT_EQ(TrialsWithoutTimings(dir).size(), 4u) << "shard " << i;
     dirs += " " + dir.string();
   }
   const auto merged = RunCogrec("study merge" + dirs + " --out " + (shards / "merged").string());
   ASSERT_EQ(merged.status, 0) << merged.stderr_text;
-  EXPECT_EQ(Trials(shards / "merged"), expected);
+  EXPECT_EQ(TrialsWithoutTimings(shards / "merged"), expected);
   // Merging a shard twice is refused.
   const auto twice = RunCogrec("study merge" + dirs + " " + (shards / "shard-1").string() +
                                " --out " + (shards / "twice").string());
