@@ -52,6 +52,9 @@ std::map<std::string, double*> SettableParams(recognition::FrontEndParams* p) {
           {"segmentation.min_convex_alignment", &p->segmentation.min_convex_alignment},
           {"segmentation.min_step_to_ray_angle_rad", &p->segmentation.min_step_to_ray_angle_rad},
           {"segmentation.max_colour_distance", &p->segmentation.max_colour_distance},
+          {"segmentation.convexity_patch_m", &p->segmentation.convexity_patch_m},
+          {"segmentation.max_patch_concave_angle_rad",
+           &p->segmentation.max_patch_concave_angle_rad},
           {"segmentation.max_occluded_gap_m", &p->segmentation.max_occluded_gap_m},
           {"segmentation.occlusion_margin_m", &p->segmentation.occlusion_margin_m}};
 }

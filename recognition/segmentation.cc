@@ -5,6 +5,11 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
+
+#include <pcl/point_types.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 
 #include "core/input_error.h"
 
@@ -201,6 +206,146 @@ void JoinOccludedParts(const Octree& octree, const OrganizedCloud& cloud,
   for (const auto& [a, b] : joins) sets->Join(a, b);
 }
 
+// Cell count per root of sets (zero for cells that are not roots).
+std::vector<int> PointsPerRoot(const Octree& octree, DisjointSets* sets) {
+  std::vector<int> points(octree.cell_count(), 0);
+  for (int c = 0; c < octree.cell_count(); ++c) points[sets->Find(c)] += octree.cell(c).point_count;
+  return points;
+}
+
+// Segments with fewer than merge_below_points points join the segment they share the most
+// boundary pairs with, smallest first, until none is left that touches another. *points: points
+// per root, kept current.
+void MergeSmallPieces(const Octree& octree, const SegmentationParams& params,
+                      const std::vector<std::pair<int, int>>& boundaries, DisjointSets* sets,
+                      std::vector<int>* points_per_root) {
+  if (params.merge_below_points <= 0) return;
+  const int n = octree.cell_count();
+  std::vector<int>& points = *points_per_root;
+  for (bool merged = true; merged;) {
+    merged = false;
+    // Contacts (root, other root, count), sorted: a sort is much cheaper than a map when crease
+    // bands leave many single cells.
+    std::vector<std::pair<int, int>> touching;
+    for (const auto& [a, b] : boundaries) {
+      const int ra = sets->Find(a), rb = sets->Find(b);
+      if (ra == rb) continue;
+      touching.emplace_back(ra, rb);
+      touching.emplace_back(rb, ra);
+    }
+    std::sort(touching.begin(), touching.end());
+    std::vector<std::pair<std::pair<int, int>, int>> contact;
+    for (const auto& pair : touching) {
+      if (contact.empty() || contact.back().first != pair) contact.push_back({pair, 0});
+      ++contact.back().second;
+    }
+    std::vector<int> small;
+    for (int c = 0; c < n; ++c) {
+      if (sets->Find(c) == c && points[c] < params.merge_below_points) small.push_back(c);
+    }
+    std::sort(small.begin(), small.end(), [&](int a, int b) { return points[a] < points[b]; });
+    for (int s : small) {
+      if (sets->Find(s) != s) continue;
+      int best = -1, best_contact = 0;
+      auto it = std::lower_bound(contact.begin(), contact.end(), std::pair(s, -1),
+                                 [](const auto& entry, const std::pair<int, int>& key) {
+                                   return entry.first < key;
+                                 });
+      for (; it != contact.end() && it->first.first == s; ++it) {
+        const int other = sets->Find(it->first.second);
+        if (other != s && it->second > best_contact) best = other, best_contact = it->second;
+      }
+      if (best < 0) continue;
+      sets->Join(s, best);
+      merged = true;
+    }
+    if (merged) points = PointsPerRoot(octree, sets);
+  }
+}
+
+// The neighbour pairs (a < b) of cells in different segments.
+std::vector<std::pair<int, int>> SegmentBorders(const Octree& octree, DisjointSets* sets) {
+  std::vector<std::pair<int, int>> borders;
+  for (int c = 0; c < octree.cell_count(); ++c) {
+    octree.ForEachNeighbour(c, [&](int m) {
+      if (m > c && sets->Find(c) != sets->Find(m)) borders.emplace_back(c, m);
+    });
+  }
+  return borders;
+}
+
+// Splits each segment of *sets where its patches (cubes of convexity_patch_m, cut by segment)
+// meet concavely, by PCL's LCCP on the patches' centroids and mean normals: pieces that only
+// concave connections join become segments of their own. Patches without a normal stay alone.
+void SplitAtConcavePatches(const Octree& octree, const SegmentationParams& params,
+                           DisjointSets* sets) {
+  using Patch = pcl::Supervoxel<pcl::PointXYZRGBA>;
+  const int n = octree.cell_count();
+  const int size = std::max(
+      1, static_cast<int>(std::lround(params.convexity_patch_m / octree.params().cell_size_m)));
+  auto coarse = [size](int k) { return k >= 0 ? k / size : -((-k + size - 1) / size); };
+  // Patch of each cell, numbered from 1 as LCCP's labels are.
+  std::map<std::array<int, 4>, std::uint32_t> patch_of_key;
+  std::vector<std::uint32_t> patch_of_cell(n);
+  std::vector<Eigen::Vector3f> centroid_sum(1), normal_sum(1);
+  std::vector<float> weight(1);
+  for (int c = 0; c < n; ++c) {
+    const Cell& cell = octree.cell(c);
+    const std::array<int, 4> key{sets->Find(c), coarse(cell.key[0]), coarse(cell.key[1]),
+                                 coarse(cell.key[2])};
+    auto [it, added] = patch_of_key.emplace(key, static_cast<std::uint32_t>(weight.size()));
+    if (added) {
+      centroid_sum.emplace_back(Eigen::Vector3f::Zero());
+      normal_sum.emplace_back(Eigen::Vector3f::Zero());
+      weight.push_back(0.0f);
+    }
+    const std::uint32_t p = it->second;
+    patch_of_cell[c] = p;
+    centroid_sum[p] += cell.point_count * cell.mean_C;
+    normal_sum[p] += cell.point_count * cell.normal_C;
+    weight[p] += cell.point_count;
+  }
+  std::map<std::uint32_t, Patch::Ptr> patches;
+  for (std::uint32_t p = 1; p < weight.size(); ++p) {
+    if (normal_sum[p].norm() <= 0.0f) continue;
+    auto patch = std::make_shared<Patch>();
+    patch->centroid_.getVector3fMap() = centroid_sum[p] / weight[p];
+    patch->normal_.getNormalVector3fMap() = normal_sum[p].normalized();
+    patches.emplace(p, std::move(patch));
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (int c = 0; c < n; ++c) {
+    const std::uint32_t pc = patch_of_cell[c];
+    if (!patches.count(pc)) continue;
+    octree.ForEachNeighbour(c, [&](int m) {
+      const std::uint32_t pm = patch_of_cell[m];
+      if (pm > pc && sets->Find(m) == sets->Find(c) && patches.count(pm)) edges.emplace(pc, pm);
+    });
+  }
+  std::multimap<std::uint32_t, std::uint32_t> adjacency(edges.begin(), edges.end());
+  pcl::LCCPSegmentation<pcl::PointXYZRGBA> lccp;
+  lccp.setConcavityToleranceThreshold(
+      static_cast<float>(params.max_patch_concave_angle_rad * 180.0 / 3.14159265358979));
+  lccp.setSanityCheck(true);
+  lccp.setKFactor(0);
+  lccp.setInputSupervoxels(patches, adjacency);
+  lccp.segment();
+  std::map<std::uint32_t, std::uint32_t> piece_of_patch;
+  lccp.getSupervoxelToSegmentMap(piece_of_patch);
+
+  // One segment a piece; a patch without a normal is a piece of its own.
+  DisjointSets split(n);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> first_cell;
+  for (int c = 0; c < n; ++c) {
+    const auto it = piece_of_patch.find(patch_of_cell[c]);
+    const std::pair<std::uint32_t, std::uint32_t> piece =
+        it != piece_of_patch.end() ? std::pair(1u, it->second) : std::pair(0u, patch_of_cell[c]);
+    const auto [first, added] = first_cell.emplace(piece, c);
+    if (!added) split.Join(first->second, c);
+  }
+  *sets = std::move(split);
+}
+
 }  // namespace
 
 bool SegmentationParams::IsValid(std::string* error) const {
@@ -224,6 +369,12 @@ bool SegmentationParams::IsValid(std::string* error) const {
     return fail("min_crease_rise_rad: must be 0 (off) or in (0, 1.5)");
   }
   if (max_crease_baseline_cells < 2) return fail("max_crease_baseline_cells: must be at least 2");
+  if (!(convexity_patch_m >= 0.0 && convexity_patch_m <= 0.2)) {
+    return fail("convexity_patch_m: must be 0 (off) or in (0, 0.2] m");
+  }
+  if (!(max_patch_concave_angle_rad >= 0.0 && max_patch_concave_angle_rad <= 3.15)) {
+    return fail("max_patch_concave_angle_rad: must be in [0, pi]");
+  }
   if (!(max_colour_distance >= 0.0)) return fail("max_colour_distance: must be 0 (off) or more");
   if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
   if (merge_below_points < 0) return fail("merge_below_points: must be 0 (off) or more");
@@ -287,55 +438,19 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
       }
     });
   }
-  auto points_of = [&](std::vector<int>* points) {
-    points->assign(n, 0);
-    for (int c = 0; c < n; ++c) (*points)[sets.Find(c)] += octree.cell(c).point_count;
-  };
+  auto points_of = [&](std::vector<int>* points) { *points = PointsPerRoot(octree, &sets); };
   std::vector<int> points;
   points_of(&points);
 
-  // Small pieces (noise, handles, fringes) join the segment they share the longest border with,
-  // smallest first.
-  if (params.merge_below_points > 0) {
-    for (bool merged = true; merged;) {
-      merged = false;
-      // Contacts (root, other root, count), sorted: a sort is much cheaper than a map when crease
-      // bands leave many single cells.
-      std::vector<std::pair<int, int>> touching;
-      for (const auto& [a, b] : boundaries) {
-        const int ra = sets.Find(a), rb = sets.Find(b);
-        if (ra == rb) continue;
-        touching.emplace_back(ra, rb);
-        touching.emplace_back(rb, ra);
-      }
-      std::sort(touching.begin(), touching.end());
-      std::vector<std::pair<std::pair<int, int>, int>> contact;
-      for (const auto& pair : touching) {
-        if (contact.empty() || contact.back().first != pair) contact.push_back({pair, 0});
-        ++contact.back().second;
-      }
-      std::vector<int> small;
-      for (int c = 0; c < n; ++c) {
-        if (sets.Find(c) == c && points[c] < params.merge_below_points) small.push_back(c);
-      }
-      std::sort(small.begin(), small.end(), [&](int a, int b) { return points[a] < points[b]; });
-      for (int s : small) {
-        if (sets.Find(s) != s) continue;
-        int best = -1, best_contact = 0;
-        auto it = std::lower_bound(contact.begin(), contact.end(), std::pair(s, -1),
-                                   [](const auto& entry, const std::pair<int, int>& key) {
-                                     return entry.first < key;
-                                   });
-        for (; it != contact.end() && it->first.first == s; ++it) {
-          const int other = sets.Find(it->first.second);
-          if (other != s && it->second > best_contact) best = other, best_contact = it->second;
-        }
-        if (best < 0) continue;
-        sets.Join(s, best);
-        merged = true;
-      }
-      if (merged) points_of(&points);
-    }
+  // Small pieces (noise, handles, fringes) join the segment they share the longest border with.
+  MergeSmallPieces(octree, params, boundaries, &sets, &points);
+
+  // Segments fold concavely between larger patches where two objects touch.
+  if (params.convexity_patch_m > 0.0) {
+    SplitAtConcavePatches(octree, params, &sets);
+    boundaries = SegmentBorders(octree, &sets);
+    points_of(&points);
+    MergeSmallPieces(octree, params, boundaries, &sets, &points);
   }
 
   // Parts of one object that a nearer one splits: the gap between them is hidden.

@@ -54,6 +54,17 @@ struct SegmentationParams {
   // Cells whose mean colours differ by more than this (Euclidean RGB, 0..441) are a boundary;
   // 0 turns the test off.
   double max_colour_distance = 0.0;
+  // Segments are split where patches of about this size meet concavely: the cells of a segment
+  // are grouped into cubes of this edge and PCL's LCCP (locally convex connected patches) cuts
+  // the patch pairs whose normals fold concavely by more than max_patch_concave_angle_rad and
+  // those where convexity is not defined (its sanity criterion). A round object against a flat
+  // one, or two round ones side by side, fold over centimetres, not within one cell pair; 0 =
+  // off [m]. Chosen on all 53 mOSD scenes and rendered clutter of seeds 3 and 5 (40 and 80
+  // views): off finds 177 of 189 mOSD objects and 360 + 178 rendered ones; 2 cm with 15 deg 181
+  // and 368 + 181 (touching pairs of seed 5 90 -> 99 of 112); 10 deg 178, 20 or 25 deg 181 and
+  // 367 or 366; 1.5 cm 179 and 366, 3 cm 176 and 364 (docs/recognition.md, "Clutter").
+  double convexity_patch_m = 0.02;
+  double max_patch_concave_angle_rad = 15.0 * 3.14159265358979 / 180.0;
   // Segments with fewer points than this merge into the segment they touch most...
   int merge_below_points = 600;
   // ... and those still smaller than this afterwards are dropped as noise.

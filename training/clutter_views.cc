@@ -90,6 +90,7 @@ bool ClutterViewParams::IsValid(std::string* error) const {
     return false;
   };
   if (views < 1) return fail("views: must be at least 1");
+  if (first_view < 0) return fail("first_view: must be 0 or more");
   if (min_objects < 1) return fail("min_objects: must be at least 1");
   if (max_objects < min_objects) return fail("max_objects: must be at least min_objects");
   if (arrangements.empty()) return fail("arrangements: must name at least one");
@@ -217,7 +218,7 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
   sim::TestBenchOptions options;
   options.context = params.context;
   std::vector<ClutterView> views;
-  for (int k = 0; k < params.views; ++k) {
+  for (int k = params.first_view; k < params.first_view + params.views; ++k) {
     ClutterScene scene;
     double tilt = 0.0;
     const sim::SimFrame frame = RenderClutterView(generator, k, options, &scene, &tilt);

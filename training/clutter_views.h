@@ -27,6 +27,7 @@ const char* ToString(ClutterArrangement arrangement);
 
 struct ClutterViewParams {
   int views = 40;
+  int first_view = 0;  // the views are first_view, first_view + 1, ...; each is drawn the same
   unsigned seed = 1;
   // Objects drawn for a table (fewer stand when the table is full).
   int min_objects = 3;
@@ -103,8 +104,8 @@ sim::SimFrame RenderClutterView(const ClutterGenerator& generator, int index,
                                 const sim::TestBenchOptions& options, ClutterScene* scene = nullptr,
                                 double* tilt_rad = nullptr);
 
-// Renders params.views views (each its own world, settled by the physics) and scores the front
-// end's segments against the rendered labels. Throws InputError for invalid params or files.
+// Renders params.views views from params.first_view on (each its own world, settled by the
+// physics) and scores the front end's segments against the rendered labels. Throws InputError for invalid params or files.
 std::vector<ClutterView> EvaluateClutterSegmentation(
     const sim::WorldConfig& base, const ClutterViewParams& params,
     const recognition::FrontEndParams& front_end = {}, const ClutterViewSink& sink = nullptr);

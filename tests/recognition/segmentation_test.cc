@@ -76,15 +76,30 @@ TEST(TwoTouchingBoxes, GiveTwoSegmentsWithPose) { ExpectTwoTouchingBoxes(true); 
 TEST(TwoTouchingBoxes, GiveTwoSegmentsWithoutPose) { ExpectTwoTouchingBoxes(false); }
 
 // With the former rule (any fold whose normals part along the step is convex) the boxes are one
-// segment without the pose: the alignment is what separates them.
+// segment without the pose: at the cell level the alignment is what separates them...
 TEST(TwoTouchingBoxes, JoinWithoutTheConvexAlignment) {
   const testing::SyntheticScene scene = TwoTouchingBoxes();
   FrontEndParams params = ExactDepthParams();
   params.segmentation.min_convex_alignment = 0.0;
+  params.segmentation.convexity_patch_m = 0.0;
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
   ASSERT_EQ(result.size(), 1u);
   EXPECT_EQ(result[0].segments.size(), 1u);
+}
+
+// ... and 2 cm patches, which fold concavely where the boxes meet, split them without it.
+TEST(TwoTouchingBoxes, PatchConvexitySplitsThemWithoutTheConvexAlignment) {
+  const testing::SyntheticScene scene = TwoTouchingBoxes();
+  FrontEndParams params = ExactDepthParams();
+  params.segmentation.min_convex_alignment = 0.0;
+  ASSERT_GT(params.segmentation.convexity_patch_m, 0.0);
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 2u);
+  EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.8);
 }
 
 // A long low box seen behind a nearer pole that cuts it in two, or two boxes of different heights
@@ -178,6 +193,14 @@ TEST(SegmentOctree, RejectsInvalidParams) {
   params.min_convex_alignment = 1.0;
   EXPECT_FALSE(params.IsValid(&error));
   EXPECT_EQ(error, "min_convex_alignment: must be in [0, 1)");
+  params = {};
+  params.convexity_patch_m = -0.02;
+  EXPECT_FALSE(params.IsValid(&error));
+  EXPECT_EQ(error, "convexity_patch_m: must be 0 (off) or in (0, 0.2] m");
+  params = {};
+  params.max_patch_concave_angle_rad = std::nan("");
+  EXPECT_FALSE(params.IsValid(&error));
+  EXPECT_EQ(error, "max_patch_concave_angle_rad: must be in [0, pi]");
 }
 
 }  // namespace

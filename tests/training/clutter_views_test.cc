@@ -76,6 +76,29 @@ TEST(EvaluateClutterSegmentation, ScoresEveryArrangement) {
   EXPECT_EQ(views[0].score.found, views[0].score.objects);
 }
 
+// Issue 12, cause 3: touching objects. View 5 of seed 5, one of the views the patch convexity
+// was chosen on: two purple prisms turned alike stand side by side, a box against a jar, a bowl
+// behind. The cell-level folds alone glue the two prisms into one segment; cut where 2 cm patches
+// meet concavely, every object is found and none is glued.
+TEST(EvaluateClutterSegmentation, TouchingPairsSplitWherePatchesMeetConcavely) {
+  ClutterViewParams params;
+  params.seed = 5;
+  params.first_view = 5;
+  params.views = 1;
+  const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
+  const std::vector<ClutterView> views = EvaluateClutterSegmentation(room, params);
+  ASSERT_EQ(views.size(), 1u);
+  ASSERT_EQ(views[0].index, 5);
+  ASSERT_EQ(views[0].arrangement, ClutterArrangement::kTouching);
+  EXPECT_EQ(views[0].score.glued, 0);
+  EXPECT_EQ(views[0].score.found, views[0].score.objects);
+
+  recognition::FrontEndParams cells_only;
+  cells_only.segmentation.convexity_patch_m = 0.0;
+  const ClutterView before = EvaluateClutterSegmentation(room, params, cells_only).front();
+  EXPECT_GE(before.score.glued, 2) << "the view no longer shows the glued pair: choose another";
+}
+
 TEST(ClutterViewParams, NamesTheFieldItRejects) {
   ClutterViewParams params;
   params.max_objects = 2;
