@@ -129,7 +129,8 @@ class RobotBackend {
 
   // Points the head and waits until it settles or timeout_s [s] passes. An angle outside
   // head_limits() is a bug of the caller and aborts.
-  HeadResult SetPanTilt(double pan_rad, double tilt_rad, double timeout_s = 5.0);
+  HeadResult SetPanTilt(double pan_rad, double tilt_rad,
+                        double timeout_s = MotionTimeouts{}.head_s);
 
   // The base in W now. Throws RobotError when the robot cannot tell (no transform).
   BasePose2d base_pose() const { return DoGetBasePose(); }

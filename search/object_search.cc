@@ -7,6 +7,10 @@
 #include "search/utility.h"
 
 namespace cogrec::search {
+namespace {
+// Standing cells this close to one the robot failed to reach are not planned again [m].
+constexpr double kUnreachableRadiusM = 0.15;
+}  // namespace
 
 ObjectSearch::ObjectSearch(SearchWorld world, TargetPrior target, CameraModel camera,
                            DetectionModel detection, SearchParams params, const BasePose2d& robot)
@@ -92,9 +96,15 @@ PlanningContext ObjectSearch::Context() const {
     const int s = actions_.FindGridCell(g);
     if (s >= 0) context.used_standing.push_back(s);
   }
+  // A spot the robot failed to reach rules out the standing cells around it too: a goal that
+  // move_base aborted or that timed out is rarely reachable a grid step away.
   for (int g : unreachable_grid_cells_) {
-    const int s = actions_.FindGridCell(g);
-    if (s >= 0) context.unreachable_standing.push_back(s);
+    const Eigen::Vector2d xy_W = grid_.CellCenter(g);
+    for (int s = 0; s < static_cast<int>(actions_.cells().size()); ++s) {
+      if ((actions_.cells()[s].xy_W - xy_W).norm() <= kUnreachableRadiusM) {
+        context.unreachable_standing.push_back(s);
+      }
+    }
   }
   context.params = &params_;
   return context;

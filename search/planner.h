@@ -43,7 +43,7 @@ struct PlanningContext {
   int robot_grid_cell = -1;
   std::vector<int> used_standing;  // indices into actions->cells() already looked from
   // Indices into actions->cells() the robot failed to reach (its goal aborted, rejected or timed
-  // out): no planner picks them again.
+  // out), and those within 0.15 m of them (ObjectSearch): no planner picks them again.
   std::vector<int> unreachable_standing;
   const SearchParams* params = nullptr;
 };

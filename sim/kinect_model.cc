@@ -89,6 +89,9 @@ std::vector<float> CorrelatedNoiseField(int W, int H, std::uint64_t frame_key,
 }  // namespace
 
 KinectModel::KinectModel(const KinectParams& params) : params_(params) {
+  // Params built in code skip the world loader's checks: the model checks them itself.
+  std::string error;
+  if (!params_.IsValid(&error)) throw InputError("KinectParams." + error);
   // Box-Muller from a fixed generator: the table is the same on every platform.
   std::mt19937_64 generator(0x6B696E656374ull);
   const std::size_t size = std::size_t{1} << kGaussianTableBits;

@@ -17,6 +17,7 @@ namespace cogrec::sim {
 // hashed with the frame seed: the same seed gives the same frame.
 class KinectModel {
  public:
+  // Throws InputError naming the field when params break KinectParams::IsValid.
   explicit KinectModel(const KinectParams& params);
 
   const KinectParams& params() const { return params_; }

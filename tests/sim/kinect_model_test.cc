@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstring>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "tests/sim/render_rig.h"
+
+#include "core/input_error.h"
 
 namespace cogrec::sim {
 namespace {
@@ -35,6 +38,20 @@ class KinectModelTest : public ::testing::Test {
   std::vector<std::uint16_t> raw_;
   std::vector<float> depth_m_;
 };
+
+// Params built in code, which no world loader checked, are checked by the model itself.
+TEST(KinectModelParams, InvalidParamsThrowNamingTheField) {
+  KinectParams params;
+  params.max_incidence_deg = 95.0;
+  try {
+    KinectModel kinect(params);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("KinectParams.max_incidence_deg"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(KinectModel{KinectParams{}});
+}
 
 TEST_F(KinectModelTest, PlaneRendersToItsDepthWithinOneQuantisationStep) {
   for (double z : {1.0, 2.0, 3.0}) {
