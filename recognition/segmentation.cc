@@ -206,7 +206,7 @@ void JoinOccludedParts(const Octree& octree, const OrganizedCloud& cloud,
   for (const auto& [a, b] : joins) sets->Join(a, b);
 }
 
-// Cell count per root of sets (zero for cells that are not roots).
+// Points per root of sets (zero for cells that are not roots).
 std::vector<int> PointsPerRoot(const Octree& octree, DisjointSets* sets) {
   std::vector<int> points(octree.cell_count(), 0);
   for (int c = 0; c < octree.cell_count(); ++c) points[sets->Find(c)] += octree.cell(c).point_count;
@@ -306,8 +306,10 @@ void SplitAtConcavePatches(const Octree& octree, const SegmentationParams& param
     weight[p] += cell.point_count;
   }
   std::map<std::uint32_t, Patch::Ptr> patches;
+  std::vector<char> has_normal(weight.size(), 0);
   for (std::uint32_t p = 1; p < weight.size(); ++p) {
     if (normal_sum[p].norm() <= 0.0f) continue;
+    has_normal[p] = 1;
     auto patch = std::make_shared<Patch>();
     patch->centroid_.getVector3fMap() = centroid_sum[p] / weight[p];
     patch->normal_.getNormalVector3fMap() = normal_sum[p].normalized();
@@ -316,10 +318,10 @@ void SplitAtConcavePatches(const Octree& octree, const SegmentationParams& param
   std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (int c = 0; c < n; ++c) {
     const std::uint32_t pc = patch_of_cell[c];
-    if (!patches.count(pc)) continue;
+    if (!has_normal[pc]) continue;
     octree.ForEachNeighbour(c, [&](int m) {
       const std::uint32_t pm = patch_of_cell[m];
-      if (pm > pc && sets->Find(m) == sets->Find(c) && patches.count(pm)) edges.emplace(pc, pm);
+      if (pm > pc && has_normal[pm] && sets->Find(m) == sets->Find(c)) edges.emplace(pc, pm);
     });
   }
   std::multimap<std::uint32_t, std::uint32_t> adjacency(edges.begin(), edges.end());
@@ -438,9 +440,7 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
       }
     });
   }
-  auto points_of = [&](std::vector<int>* points) { *points = PointsPerRoot(octree, &sets); };
-  std::vector<int> points;
-  points_of(&points);
+  std::vector<int> points = PointsPerRoot(octree, &sets);
 
   // Small pieces (noise, handles, fringes) join the segment they share the longest border with.
   MergeSmallPieces(octree, params, boundaries, &sets, &points);
@@ -449,14 +449,14 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   if (params.convexity_patch_m > 0.0) {
     SplitAtConcavePatches(octree, params, &sets);
     boundaries = SegmentBorders(octree, &sets);
-    points_of(&points);
+    points = PointsPerRoot(octree, &sets);
     MergeSmallPieces(octree, params, boundaries, &sets, &points);
   }
 
   // Parts of one object that a nearer one splits: the gap between them is hidden.
   if (params.max_occluded_gap_m > 0.0) {
     JoinOccludedParts(octree, cloud, intrinsics, params, points, &sets);
-    points_of(&points);
+    points = PointsPerRoot(octree, &sets);
   }
 
   std::vector<int> root_segment(n, -1);
