@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -47,6 +48,19 @@ YamlReader::YamlReader(YAML::Node node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     throw InputError(Where() + ": must be a mapping, got " + YamlOneLine(node_));
+  }
+  // yaml-cpp keeps one of a repeated key's values without a word: a second `kinect:` block would
+  // be ignored.
+  if (node_ && node_.IsMap()) {
+    std::map<std::string, int> lines;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.Scalar();
+      const int line = entry.first.Mark().line + 1;
+      if (const auto [first, inserted] = lines.emplace(key, line); !inserted) {
+        Fail(key, "given twice (lines " + std::to_string(first->second) + " and " +
+                      std::to_string(line) + ")");
+      }
+    }
   }
 }
 

@@ -135,6 +135,14 @@ TEST_F(YamlReaderTest, FinishRejectsUnknownKeysAndListsValidOnes) {
   EXPECT_EQ(ErrorOf([&] { r.Finish(); }), "no error");
 }
 
+// yaml-cpp would keep one of the two silently.
+TEST_F(YamlReaderTest, AKeyGivenTwiceIsAnError) {
+  EXPECT_EQ(ErrorOf([&] { Load("a: 1\nkinect: {ideal: false}\nkinect: {min_range_m: 0.8}\n"); }),
+            File() + ": kinect: given twice (lines 2 and 3)");
+  const YamlReader r = Load("room: {width_m: 2.2, width_m: 3}\n");
+  EXPECT_EQ(ErrorOf([&] { r.Map("room"); }), File() + ": room.width_m: given twice (lines 1 and 1)");
+}
+
 TEST_F(YamlReaderTest, NestedKeyPaths) {
   const YamlReader r =
       Load("room: {width_m: 2.2, colour: red}\ntables:\n  - {name: a}\n  - {name: b, hight: 1}\n"
