@@ -41,7 +41,10 @@ void WriteViews(const training::EvaluationReport& report, const EvaluateFlags& f
                      {"best_match", v.best_match},
                      {"best_posterior", v.best_posterior},
                      {"true_posterior", v.true_posterior},
-                     {"correct", v.RecognisedAsItself(flags.min_posterior)}});
+                     {"correct", v.RecognisedAsItself(flags.min_posterior)},
+                     {"feature_likelihoods", v.best_match.empty()
+                                                 ? nlohmann::json(nullptr)
+                                                 : LikelihoodsJson(v.likelihoods)}});
   }
   const nlohmann::json root = {{"models", flags.models},
                                {"seed", flags.params.seed},
@@ -132,7 +135,8 @@ Action AddEvaluateCommand(CLI::App* evaluate) {
                   "Fuse only the nine geometric rows (colour and SIFT set to 0.5)");
   options->GlContext(&params.context);
   options->Value("--json", &flags->json,
-                 "Also write every scored view to this JSON file (written whole or not at all)");
+                 "Also write every scored view, with its feature likelihoods per object, to this JSON "
+                 "file (written whole or not at all)");
   evaluate->footer(
       "Renders each object alone on the table as `cogrec train` does, at the views given, and "
       "recognises each look with the models: prints the confusion matrix (true object x best "

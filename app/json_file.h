@@ -8,6 +8,8 @@
 
 #include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "recognition/fusion.h"
+#include "recognition/occlusion_boundary.h"
 
 namespace cogrec::app {
 
@@ -26,6 +28,17 @@ inline void WriteJsonFile(const std::string& path, const nlohmann::json& root) {
     out << root.dump(1) << '\n';
     if (!out) throw InputError(path + ": --json: cannot be written");
   });
+}
+
+// P(M_k | c = o_i) as {feature name: {object: likelihood}}: the nine geometric rows, colour, SIFT.
+inline nlohmann::json LikelihoodsJson(const recognition::FeatureLikelihoods& l) {
+  nlohmann::json likelihoods = nlohmann::json::object();
+  for (int k = 0; k < recognition::kFeatureCount; ++k) {
+    nlohmann::json row = nlohmann::json::object();
+    for (std::size_t i = 0; i < l.objects.size(); ++i) row[l.objects[i]] = l.per_feature[k][i];
+    likelihoods[std::string(recognition::ToString(static_cast<recognition::Feature>(k)))] = row;
+  }
+  return likelihoods;
 }
 
 }  // namespace cogrec::app

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/commands.h"
+#include "app/json_file.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "errand/pictures.h"
@@ -190,15 +191,10 @@ nlohmann::json ObjectJson(const recognition::RecognitionResult& result,
   if (with_target) j["target_posterior"] = nullptr;
   if (object.best_model >= 0) {
     // Rows: the nine geometric numbers, colour, SIFT; each scaled by its feature confidence.
-    nlohmann::json likelihoods, posteriors;
+    nlohmann::json posteriors;
     const recognition::FeatureLikelihoods& l = object.likelihoods;
-    for (int k = 0; k < recognition::kFeatureCount; ++k) {
-      nlohmann::json row;
-      for (std::size_t i = 0; i < l.objects.size(); ++i) row[l.objects[i]] = l.per_feature[k][i];
-      likelihoods[std::string(recognition::ToString(static_cast<Feature>(k)))] = row;
-    }
     for (std::size_t i = 0; i < l.objects.size(); ++i) posteriors[l.objects[i]] = object.posteriors[i];
-    j["feature_likelihoods"] = likelihoods;
+    j["feature_likelihoods"] = LikelihoodsJson(l);
     j["posteriors"] = posteriors;
     j["best_match"] = observed.best_match;
     j["best_posterior"] = observed.best_posterior;

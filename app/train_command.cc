@@ -78,6 +78,10 @@ Action AddTrainCommand(CLI::App* train) {
   options->Value("--seed", &params.seed,
                  "Seed for physics placement and sensor noise; the same seed gives the same file")
       .ShowDefault();
+  options->Value("--sift-bank", &params.fitting.max_sift_descriptors,
+                 "SIFT descriptors kept per object, taken evenly over its views")
+      .ShowDefault()
+      .Sets("TrainingParams.fitting.max_sift_descriptors");
   options->GlContext(&params.context);
   options->Value("--out", &flags->out,
                  "Object models file to write (JSON, written whole or not at all)")

@@ -62,6 +62,16 @@ TEST_F(EvaluateCliTest, PrintsTheConfusionMatrixAndWritesEveryView) {
     const bool is_correct = v.at("best_match") == object && v.at("best_posterior") >= 0.9;
     EXPECT_EQ(v.at("correct").get<bool>(), is_correct);
     correct += is_correct;
+    // Every feature row, for every model of the file.
+    const nlohmann::json& likelihoods = v.at("feature_likelihoods");
+    ASSERT_TRUE(likelihoods.is_object()) << object;
+    EXPECT_EQ(likelihoods.size(), 11u);
+    for (const char* row : {"height", "colour", "sift"}) {
+      ASSERT_TRUE(likelihoods.contains(row)) << row;
+      EXPECT_EQ(likelihoods.at(row).size(), 11u) << row;
+      const double own = likelihoods.at(row).at(object);
+      EXPECT_TRUE(own >= 0.0 && own <= 1.0) << row << " " << own;
+    }
   }
   // The last line sums what the file lists.
   const std::string total = std::to_string(correct) + " of " + std::to_string(views.size()) +

@@ -63,6 +63,7 @@ TEST_F(TrainCliTest, BadInputIsOneClearLine) {
   ExpectOneLineError("--lights -1", "--lights: must be positive");
   ExpectOneLineError("--objects yellow_cup,no_such_thing", "no_such_thing");
   ExpectOneLineError("--azimuths 0", "--azimuths: must be at least 1");
+  ExpectOneLineError("--sift-bank 1", "--sift-bank: must be at least 2");
   ExpectOneLineError("--context vulkan", "--context: unknown GL context 'vulkan'");
   ExpectOneLineError("--world worlds/no_such_world.yaml", "no_such_world.yaml");
   ExpectOneLineError("--frobnicate", "--frobnicate");
@@ -72,7 +73,7 @@ TEST_F(TrainCliTest, HelpDescribesEveryFlag) {
   const RunResult run = RunCogrec("train --help");
   EXPECT_EQ(run.status, 0);
   for (const char* flag : {"--world", "--objects", "--distances", "--azimuths", "--lights",
-                           "--seed", "--context", "--out"}) {
+                           "--sift-bank", "--seed", "--context", "--out"}) {
     EXPECT_NE(run.stdout_text.find(flag), std::string::npos) << flag;
   }
 }
