@@ -166,9 +166,11 @@ PlanResult SearchPlanner::Plan(const PlanningContext& context) {
     return result;
   }
   const std::vector<Candidate> candidates = DoRank(context);
+  int unreachable_skipped = 0;
   for (const Candidate& candidate : candidates) {
     if (std::find(context.unreachable_standing.begin(), context.unreachable_standing.end(),
                   candidate.action.standing) != context.unreachable_standing.end()) {
+      ++unreachable_skipped;
       continue;
     }
     const ActionSpace::Cell& cell = context.actions->cells()[candidate.action.standing];
@@ -186,8 +188,15 @@ PlanResult SearchPlanner::Plan(const PlanningContext& context) {
     result.message = name() + ": pose found, path " + std::to_string(result.path.length_m) + " m";
     return result;
   }
-  result.status = candidates.empty() ? PlanStatus::kNoReachablePose : PlanStatus::kAllPathsBlocked;
+  // Paths blocked only when a path was looked for: candidates that all stand where the base
+  // failed to go leave no reachable pose.
+  result.status = result.blocked_skipped == 0 ? PlanStatus::kNoReachablePose
+                                              : PlanStatus::kAllPathsBlocked;
   result.message = name() + ": " + ToString(result.status);
+  if (unreachable_skipped > 0) {
+    result.message += " (" + std::to_string(unreachable_skipped) +
+                      " candidates stand where the base failed to go)";
+  }
   return result;
 }
 
@@ -203,9 +212,12 @@ std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& cont
   const double travel_cost = params.utility.travel_cost_per_m;
   std::vector<double> best_score(cells.size(), -1e300), best_u(cells.size(), 0.0);
   std::vector<int> best_configuration(cells.size(), -1);
+  // Standing cells the base failed to reach are not ranked: the `count` best are all candidates.
+  std::vector<bool> unreachable(cells.size(), false);
+  for (int s : context.unreachable_standing) unreachable[s] = true;
   std::vector<double> u;
   auto evaluate = [&](int s) {
-    if (best_configuration[s] >= 0) return;
+    if (best_configuration[s] >= 0 || unreachable[s]) return;
     evaluator.Evaluate(cells[s], &u);
     const int q = static_cast<int>(std::max_element(u.begin(), u.end()) - u.begin());
     best_configuration[s] = q;
@@ -216,7 +228,7 @@ std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& cont
   std::vector<int> coarse;
   for (int s = 0; s < static_cast<int>(cells.size()); ++s) {
     const int ix = cells[s].grid_cell % grid.nx(), iy = cells[s].grid_cell / grid.nx();
-    if (ix % stride == 0 && iy % stride == 0) {
+    if (ix % stride == 0 && iy % stride == 0 && !unreachable[s]) {
       evaluate(s);
       coarse.push_back(s);
     }

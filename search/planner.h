@@ -79,8 +79,8 @@ class SearchPlanner {
 std::unique_ptr<SearchPlanner> MakeSearchPlanner(const SearchParams& params);
 
 // The proposed planner's search over all standing cells and head configurations, exposed for the
-// benchmark and tests: the best `count` actions (distinct standing cells) by score, best first.
-// `occlusion` null ignores occlusion.
+// benchmark and tests: the best `count` actions (distinct standing cells) by score, best first,
+// leaving out context.unreachable_standing. `occlusion` null ignores occlusion.
 std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& context,
                                                      const OcclusionMap* occlusion, int count);
 

@@ -107,6 +107,23 @@ TEST_F(SearchPaperSituationTest, NextBestPoseLooksIntoTheSlotFromItsOpenSide) {
   EXPECT_GT(facing, 20);
 }
 
+// A goal the base failed to reach rules out the standing cells within 0.15 m of it, and the
+// planner still offers a pose after more such failures than it ranks candidates (20): the
+// ranking leaves the ruled-out cells out instead of ranking them and skipping them after.
+TEST_F(SearchPaperSituationTest, GoalsTheBaseFailedToReachRuleOutTheCellsAroundThem) {
+  std::vector<Eigen::Vector2d> failed;
+  for (int k = 0; k < 25; ++k) {
+    const PlanResult plan = search_->PlanNextPose();
+    ASSERT_EQ(plan.status, PlanStatus::kPoseFound) << "after " << k << ": " << plan.message;
+    const Eigen::Vector2d xy(plan.action.base.x_m, plan.action.base.y_m);
+    for (const Eigen::Vector2d& f : failed) {
+      EXPECT_GT((xy - f).norm(), 0.15) << "failure " << k << " at " << xy.transpose();
+    }
+    failed.push_back(xy);
+    search_->ExcludeStanding(plan.action);
+  }
+}
+
 TEST_F(SearchPaperSituationTest, OcclusionBlindAblationChoosesAWorseView) {
   const PlanResult proposed = search_->PlanNextPose();
   SearchParams blind_params;
