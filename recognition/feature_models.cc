@@ -4,8 +4,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <set>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -19,7 +21,8 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr const char* kFormat = "cogrec_object_models";
-constexpr int kVersion = 2;  // 2: colour exemplar views (1: one set of references)
+// 3: SIFT vote rates; 2: colour exemplar views; 1: one set of colour references.
+constexpr int kVersion = 3;
 constexpr int kHueIndex = 0;
 constexpr int kOrientationIndex = 3;
 
@@ -163,8 +166,22 @@ bool ObjectModelSet::IsValid(std::string* error) const {
     if (!(o.sift.ratio > 0.0 && o.sift.ratio <= 1.0)) {
       return fail(where + ".sift.ratio: must be in (0, 1]");
     }
-    if (!(o.sift.full_match_fraction > 0.0 && o.sift.full_match_fraction <= 1.0)) {
-      return fail(where + ".sift.full_match_fraction: must be in (0, 1]");
+    const std::vector<double>& rates = o.sift.vote_rates;
+    if (!rates.empty()) {
+      if (rates.size() != objects.size() + 1) {
+        return fail(where + ".sift.vote_rates: must hold " + std::to_string(objects.size() + 1) +
+                    " numbers (one per object, then none), got " + std::to_string(rates.size()));
+      }
+      double sum = 0.0;
+      for (double rate : rates) {
+        if (!(rate > 0.0 && rate <= 1.0)) {
+          return fail(where + ".sift.vote_rates: each must be in (0, 1]");
+        }
+        sum += rate;
+      }
+      if (std::abs(sum - 1.0) > 1e-6) {
+        return fail(where + ".sift.vote_rates: must sum to 1, got " + std::to_string(sum));
+      }
     }
   }
   return true;
@@ -188,29 +205,49 @@ FeatureLikelihoods Likelihoods(const ObjectModelSet& models, const CandidateFeat
   return result;
 }
 
-std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured) {
-  const std::size_t n_objects = models.objects.size();
-  std::vector<double> result(n_objects, 0.5);
-  const int n_measured = static_cast<int>(measured.descriptors.rows());
-  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
-  if (n_measured == 0 ||
-      std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) {
-    return result;
-  }
-  // nearest[i][d]: distance from measured descriptor d to its nearest neighbour in bank i. The
-  // union's nearest neighbour and the nearest of any other object follow from these minima.
-  const cv::Mat query = AsCvMat(measured.descriptors);
-  std::vector<std::vector<float>> nearest(
-      n_objects, std::vector<float>(n_measured, std::numeric_limits<float>::infinity()));
-  for (std::size_t i = 0; i < n_objects; ++i) {
-    if (!has_bank(models.objects[i])) continue;
-    cv::BFMatcher matcher(cv::NORM_L2);
+std::vector<float> NearestInBank(const SiftDescriptors& query, const SiftDescriptors& bank,
+                                 std::span<const int> query_groups,
+                                 std::span<const int> bank_groups) {
+  std::vector<float> nearest(query.rows(), std::numeric_limits<float>::infinity());
+  if (query.rows() == 0 || bank.rows() == 0) return nearest;
+  COGREC_CHECK((query_groups.empty() && bank_groups.empty()) ||
+                   (query_groups.size() == static_cast<std::size_t>(query.rows()) &&
+                    bank_groups.size() == static_cast<std::size_t>(bank.rows())),
+               "one group per query row and one per bank row, or none");
+  cv::BFMatcher matcher(cv::NORM_L2);
+  if (query_groups.empty()) {
     std::vector<cv::DMatch> matches;
-    matcher.match(query, AsCvMat(models.objects[i].sift.bank), matches);
-    for (const cv::DMatch& m : matches) nearest[i][m.queryIdx] = m.distance;
+    matcher.match(AsCvMat(query), AsCvMat(bank), matches);
+    for (const cv::DMatch& m : matches) nearest[m.queryIdx] = m.distance;
+    return nearest;
   }
-  std::vector<int> votes(n_objects, 0);
-  for (int d = 0; d < n_measured; ++d) {
+  // The k nearest, k one more than the largest group, hold the nearest of another group.
+  std::map<int, int> group_sizes;
+  for (int g : bank_groups) ++group_sizes[g];
+  int k = 0;
+  for (const auto& [group, size] : group_sizes) k = std::max(k, size + 1);
+  std::vector<std::vector<cv::DMatch>> matches;
+  matcher.knnMatch(AsCvMat(query), AsCvMat(bank), matches,
+                   std::min(k, static_cast<int>(bank.rows())));
+  for (const std::vector<cv::DMatch>& row : matches) {
+    for (const cv::DMatch& m : row) {  // nearest first
+      if (bank_groups[m.trainIdx] != query_groups[m.queryIdx]) {
+        nearest[m.queryIdx] = m.distance;
+        break;
+      }
+    }
+  }
+  return nearest;
+}
+
+std::vector<int> SiftVotes(const ObjectModelSet& models,
+                           const std::vector<std::vector<float>>& nearest) {
+  const std::size_t n_objects = models.objects.size();
+  const std::size_t n_measured = nearest.empty() ? 0 : nearest.front().size();
+  std::vector<int> votes(n_measured, -1);
+  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
+  if (std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) return votes;
+  for (std::size_t d = 0; d < n_measured; ++d) {
     std::size_t best = 0;
     float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
     for (std::size_t i = 0; i < n_objects; ++i) {
@@ -222,14 +259,55 @@ std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeat
         d2 = nearest[i][d];
       }
     }
-    if (d1 < models.objects[best].sift.ratio * d2) ++votes[best];
+    if (d1 < models.objects[best].sift.ratio * d2) votes[d] = static_cast<int>(best);
+  }
+  return votes;
+}
+
+std::vector<int> SiftVoteCounts(std::span<const int> votes,
+                                std::span<const Eigen::Vector2f> keypoints_uv,
+                                std::size_t n_objects) {
+  COGREC_CHECK(votes.size() == keypoints_uv.size(), "one keypoint per vote");
+  std::vector<int> counts(n_objects + 1, 0);
+  // SIFT gives a keypoint with two strong orientations twice, at the same position: one image
+  // structure, one vote.
+  std::set<std::tuple<float, float, int>> seen;
+  for (std::size_t d = 0; d < votes.size(); ++d) {
+    const int outcome = votes[d] < 0 ? static_cast<int>(n_objects) : votes[d];
+    if (seen.emplace(keypoints_uv[d].x(), keypoints_uv[d].y(), outcome).second) ++counts[outcome];
+  }
+  return counts;
+}
+
+std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured) {
+  const std::size_t n_objects = models.objects.size();
+  std::vector<double> result(n_objects, 0.5);
+  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
+  if (measured.descriptors.rows() == 0 ||
+      std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) {
+    return result;
+  }
+  std::vector<std::vector<float>> nearest;
+  for (const ObjectModel& o : models.objects) {
+    nearest.push_back(NearestInBank(measured.descriptors, o.sift.bank));
+  }
+  // counts[j]: votes for object j; counts[n_objects]: for none.
+  const std::vector<int> counts =
+      SiftVoteCounts(SiftVotes(models, nearest), measured.keypoints_uv, n_objects);
+
+  std::vector<double> log_likelihood(n_objects, 0.0);
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n_objects; ++i) {
+    const std::vector<double>& rates = models.objects[i].sift.vote_rates;
+    if (rates.empty()) continue;
+    for (std::size_t j = 0; j <= n_objects; ++j) {
+      if (counts[j] > 0) log_likelihood[i] += counts[j] * std::log(rates[j]);
+    }
+    best = std::max(best, log_likelihood[i]);
   }
   for (std::size_t i = 0; i < n_objects; ++i) {
-    if (!has_bank(models.objects[i])) continue;
-    const SiftModel& sift = models.objects[i].sift;
-    const double share = static_cast<double>(votes[i]) / static_cast<double>(n_measured);
-    result[i] = kLikelihoodFloor +
-                (1.0 - kLikelihoodFloor) * std::min(1.0, share / sift.full_match_fraction);
+    if (models.objects[i].sift.vote_rates.empty()) continue;
+    result[i] = Floored(std::exp(log_likelihood[i] - best));
   }
   return result;
 }
@@ -263,7 +341,7 @@ void WriteObjectModels(const ObjectModelSet& models, const std::string& path) {
                        {"colour", {{"sigmas", o.colour.sigmas}, {"views", views}}},
                        {"sift",
                         {{"ratio", o.sift.ratio},
-                         {"full_match_fraction", o.sift.full_match_fraction},
+                         {"vote_rates", o.sift.vote_rates},
                          {"descriptors", descriptors}}}});
   }
   const Json root = {{"format", kFormat}, {"version", kVersion}, {"objects", objects}};
@@ -285,7 +363,8 @@ ObjectModelSet ReadObjectModels(const std::string& path) {
   reader.Keys(root, "(root)", {"format", "version", "objects"});
   if (root["format"] != kFormat) reader.Fail("format", std::string("must be '") + kFormat + "'");
   if (root["version"] != kVersion) {
-    reader.Fail("version", "must be " + std::to_string(kVersion));
+    reader.Fail("version", "must be " + std::to_string(kVersion) +
+                               " (an older cogrec wrote it: retrain with `cogrec train`)");
   }
   if (!root["objects"].is_array()) reader.Fail("objects", "must be a list");
 
@@ -340,10 +419,13 @@ ObjectModelSet ReadObjectModels(const std::string& path) {
     }
 
     const Json& sift = j["sift"];
-    reader.Keys(sift, where + ".sift", {"ratio", "full_match_fraction", "descriptors"});
+    reader.Keys(sift, where + ".sift", {"ratio", "vote_rates", "descriptors"});
     o.sift.ratio = reader.Number(sift["ratio"], where + ".sift.ratio");
-    o.sift.full_match_fraction =
-        reader.Number(sift["full_match_fraction"], where + ".sift.full_match_fraction");
+    if (!sift["vote_rates"].is_array()) {
+      reader.Fail(where + ".sift.vote_rates", "must be a list of numbers");
+    }
+    o.sift.vote_rates = reader.Numbers(sift["vote_rates"], where + ".sift.vote_rates",
+                                       sift["vote_rates"].size());
     const Json& descriptors = sift["descriptors"];
     if (!descriptors.is_array()) reader.Fail(where + ".sift.descriptors", "must be a list");
     o.sift.bank.resize(static_cast<Eigen::Index>(descriptors.size()), 128);

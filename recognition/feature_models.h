@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -53,10 +54,16 @@ struct ColourModel {
 struct SiftModel {
   SiftDescriptors bank;
   // Lowe's ratio, applied when this object's bank holds a measured descriptor's nearest
-  // neighbour.
-  double ratio = 0.75;
-  // Share of the measured descriptors voting for this object at which its likelihood reaches 1.
-  double full_match_fraction = 0.3;
+  // neighbour. Lowe's own 0.8: of 0.65 / 0.7 / 0.75 / 0.8 / 0.85, the views at posterior >= 0.9 of the tuning
+  // views (`cogrec evaluate`, seeds 3 and 4, docs/recognition.md) were 489 / 488 / 491 / 493 /
+  // 493 of 528, with the vote rates and the near range.
+  double ratio = 0.8;
+  // How this object's own descriptors vote (SiftVotes()): entry j is the chance that one of them
+  // votes for object j of the set (set order), the last entry the chance that it votes for none.
+  // Measured on the training views, each view's descriptors matched with the banks of the other
+  // poses (FitSiftVoteRates()). Empty (a bank without training views, a hand-made model): the
+  // object gets 0.5, no evidence either way.
+  std::vector<double> vote_rates;
 };
 
 struct ObjectModel {
@@ -91,14 +98,40 @@ inline constexpr int kColourFeatureRow = GeometricFeatures::kCount;
 inline constexpr int kSiftFeatureRow = GeometricFeatures::kCount + 1;
 inline constexpr int kFeatureRowCount = GeometricFeatures::kCount + 2;
 
-// P(M_SIFT | c = o_i) of every object i of the set, in its order. Each measured descriptor is
-// matched against the union of all banks (cv::BFMatcher, L2) and votes for at most one object:
+// Distance from each query descriptor to its nearest neighbour in `bank` (L2, cv::BFMatcher;
+// infinity when the bank is empty). With groups given (one per query row and one per bank row),
+// bank rows of the query's own group are skipped: training matches a view's descriptors with the
+// banks of the other poses only.
+std::vector<float> NearestInBank(const SiftDescriptors& query, const SiftDescriptors& bank,
+                                 std::span<const int> query_groups = {},
+                                 std::span<const int> bank_groups = {});
+
+// What each measured descriptor votes for: nearest[i][d] is the distance from descriptor d to its
+// nearest neighbour in object i's bank (infinity where the bank is empty). Descriptor d votes for
 // the object o whose bank holds its nearest neighbour, when that is closer than o's ratio times
 // the nearest descriptor of any other object (Lowe's test across objects, so that descriptors
-// that several objects share vote for none). The likelihood is kLikelihoodFloor +
-// (1 - kLikelihoodFloor) min(1, votes_i / measured count / full_match_fraction_i). 0.5 for every
-// object when nothing was measured or fewer than two objects have a descriptor, and for an object
-// whose bank is empty. Does not validate the set.
+// that several objects share vote for none), and for none (-1) otherwise; every descriptor votes
+// for none when fewer than two banks hold descriptors.
+std::vector<int> SiftVotes(const ObjectModelSet& models,
+                           const std::vector<std::vector<float>>& nearest);
+
+// Votes per outcome: counts[j] for object j, counts[n_objects] for none; votes[d] is descriptor
+// d's (SiftVotes()), keypoints_uv[d] its keypoint. Descriptors at the same keypoint position with
+// the same vote count once (SIFT describes a keypoint with two dominant orientations twice).
+std::vector<int> SiftVoteCounts(std::span<const int> votes,
+                                std::span<const Eigen::Vector2f> keypoints_uv,
+                                std::size_t n_objects);
+
+// P(M_SIFT | c = o_i) of every object i of the set, in its order. Each measured descriptor is
+// matched against every bank (cv::BFMatcher, L2) and votes (SiftVotes()); the votes are taken as
+// independent draws from the object's vote_rates, so that
+//   log P(votes | o_i) = sum_j votes_j log vote_rates_i[j] + none log vote_rates_i[none].
+// A descriptor that the object's own bank does not hold (a side never seen in training, print
+// that another object shares) is then weak evidence against it, in proportion to how often the
+// object's own descriptors vote elsewhere. The likelihoods are scaled so that the most likely
+// object gets 1 and floored at kLikelihoodFloor. 0.5 for every object when nothing was
+// measured or fewer than two objects have a bank, and for an object without vote rates. Does
+// not validate the set.
 std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured);
 
 // P(M_k | c = o_i) of every feature k under every object model i, objects in the set's order:

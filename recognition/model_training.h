@@ -3,6 +3,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "recognition/feature_models.h"
 
@@ -36,5 +37,15 @@ struct ModelTrainingParams {
 // Throws InputError when `samples` is empty or params are invalid.
 ObjectModel FitObjectModel(const std::string& name, std::span<const CandidateFeatures> samples,
                            const ModelTrainingParams& params = {});
+
+// Measures every model's sift.vote_rates (see SiftModel): each training view's descriptors vote
+// as SiftLikelihoods() makes them, against the other objects' banks and against the object's own
+// bank without the rows taken from views of the same pose (the same base position under the other
+// lights), so that a view never matches itself. One pseudo-vote per outcome. samples[i] and
+// poses[i] are object i's training features (as given to FitObjectModel(), whose banks the set
+// must hold) and each view's pose id. Deterministic.
+void FitSiftVoteRates(std::span<const std::vector<CandidateFeatures>> samples,
+                      std::span<const std::vector<int>> poses, const ModelTrainingParams& params,
+                      ObjectModelSet* models);
 
 }  // namespace cogrec::recognition

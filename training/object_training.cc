@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -193,14 +194,23 @@ recognition::ObjectModelSet TrainObjectModels(const sim::WorldConfig& base_world
   out = {};
   const recognition::Recognizer recognizer;
   recognition::ObjectModelSet models;
+  // Per object: the features of each segmented view and the view's pose (distance and azimuth;
+  // the same pose under each light).
+  std::vector<std::vector<recognition::CandidateFeatures>> all_samples;
+  std::vector<std::vector<int>> all_poses;
   for (const std::string& object : objects) {
-    std::vector<recognition::CandidateFeatures> samples;
+    std::vector<recognition::CandidateFeatures>& samples = all_samples.emplace_back();
+    std::vector<int>& poses = all_poses.emplace_back();
+    std::map<std::pair<double, double>, int> pose_ids;
     for (double light : params.light_scales) {
       RenderLooks(base_world, object, light, params.distances_m, params.azimuths, 0.0,
                   params.seed, params.context, recognizer, catalogue, /*whole_objects=*/true,
                   [&](const TrainingView& view, const RecognizedObject* matched) {
                     out.views.push_back(view);
-                    if (matched) samples.push_back(matched->features);
+                    if (!matched) return;
+                    samples.push_back(matched->features);
+                    const auto key = std::make_pair(view.distance_m, view.azimuth_rad);
+                    poses.push_back(pose_ids.emplace(key, pose_ids.size()).first->second);
                   });
     }
     if (samples.empty()) {
@@ -209,6 +219,7 @@ recognition::ObjectModelSet TrainObjectModels(const sim::WorldConfig& base_world
     }
     models.objects.push_back(recognition::FitObjectModel(object, samples, params.fitting));
   }
+  recognition::FitSiftVoteRates(all_samples, all_poses, params.fitting, &models);
   out.seconds = SecondsSince(start);
   return models;
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -402,30 +403,53 @@ ObjectModel SiftOnlyModel(const std::string& name, const SiftDescriptors& bank) 
   return model;
 }
 
+// Vote rates for every object with a bank: half of its descriptors vote for itself, `elsewhere`
+// for the other objects (shared equally), the rest for none.
+ObjectModelSet WithVoteRates(ObjectModelSet set, double elsewhere = 0.1) {
+  const std::size_t n = set.objects.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    ObjectModel& o = set.objects[i];
+    if (o.sift.bank.rows() == 0) continue;
+    o.sift.vote_rates.assign(n + 1, elsewhere / static_cast<double>(n - 1));
+    o.sift.vote_rates[i] = 0.5;
+    o.sift.vote_rates[n] = 0.5 - elsewhere;
+  }
+  return set;
+}
+
 TEST(FeatureModelsTest, SiftDescriptorsVoteForTheObjectWhoseBankMatches) {
   const OrganizedCloud image = TexturedImage();
   const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
   const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
   ASSERT_GE(left.count(), 10);
   ASSERT_GE(right.count(), 10);
-  const ObjectModelSet models{{SiftOnlyModel("left", left.descriptors),
-                               SiftOnlyModel("right", right.descriptors),
-                               SiftOnlyModel("plain", SiftDescriptors())}};
+  const ObjectModelSet models = WithVoteRates({{SiftOnlyModel("left", left.descriptors),
+                                                SiftOnlyModel("right", right.descriptors),
+                                                SiftOnlyModel("plain", SiftDescriptors())}});
   const std::vector<double> l = SiftLikelihoods(models, left);
   ASSERT_EQ(l.size(), 3u);
-  EXPECT_GT(l[0], 0.99);
-  EXPECT_LT(l[1], l[0]);
-  EXPECT_GE(l[1], kLikelihoodFloor);
+  EXPECT_DOUBLE_EQ(l[0], 1.0);
+  // Each of the (at least 10) votes for left is 0.05 / 0.5 as likely under right.
+  EXPECT_DOUBLE_EQ(l[1], kLikelihoodFloor);
   // No bank: no evidence either way.
   EXPECT_DOUBLE_EQ(l[2], 0.5);
   const std::vector<double> r = SiftLikelihoods(models, right);
-  EXPECT_GT(r[1], 0.99);
-  EXPECT_LT(r[0], r[1]);
+  EXPECT_DOUBLE_EQ(r[1], 1.0);
+  EXPECT_DOUBLE_EQ(r[0], kLikelihoodFloor);
   EXPECT_EQ(SiftLikelihoods(models, SiftFeatures{}), std::vector<double>(3, 0.5));
   // One bank alone leaves no rival for the ratio test.
-  const ObjectModelSet alone{{SiftOnlyModel("left", left.descriptors),
-                              SiftOnlyModel("plain", SiftDescriptors())}};
+  const ObjectModelSet alone = WithVoteRates(
+      {{SiftOnlyModel("left", left.descriptors), SiftOnlyModel("plain", SiftDescriptors())}});
   EXPECT_EQ(SiftLikelihoods(alone, left), std::vector<double>(2, 0.5));
+}
+
+// SIFT describes a keypoint with two dominant orientations twice: one image structure, one vote.
+TEST(FeatureModelsTest, DescriptorsAtOneKeypointVoteOnce) {
+  const std::vector<int> votes = {0, 0, 1, -1, -1};
+  const std::vector<Eigen::Vector2f> at = {{5, 5}, {5, 5}, {5, 5}, {7, 5}, {7, 5}};
+  EXPECT_EQ(SiftVoteCounts(votes, at, 2), (std::vector<int>{1, 1, 1}));
+  const std::vector<Eigen::Vector2f> apart = {{1, 5}, {2, 5}, {3, 5}, {4, 5}, {5, 5}};
+  EXPECT_EQ(SiftVoteCounts(votes, apart, 2), (std::vector<int>{2, 1, 2}));
 }
 
 // Descriptors that two objects share are no evidence for either: matched bank by bank, each
@@ -434,17 +458,46 @@ TEST(FeatureModelsTest, SiftDescriptorsSharedByTwoObjectsVoteForNeither) {
   const OrganizedCloud image = TexturedImage();
   const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
   const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
-  const ObjectModelSet models{{SiftOnlyModel("left", left.descriptors),
-                               SiftOnlyModel("left_copy", left.descriptors),
-                               SiftOnlyModel("right", right.descriptors)}};
+  const ObjectModelSet models = WithVoteRates({{SiftOnlyModel("left", left.descriptors),
+                                                SiftOnlyModel("left_copy", left.descriptors),
+                                                SiftOnlyModel("right", right.descriptors)}});
   const std::vector<double> l = SiftLikelihoods(models, left);
-  EXPECT_DOUBLE_EQ(l[0], kLikelihoodFloor);
-  EXPECT_DOUBLE_EQ(l[1], kLikelihoodFloor);
-  EXPECT_LT(l[2], 0.5);
+  // Every descriptor votes for none, as likely under each object.
+  EXPECT_EQ(l, std::vector<double>(3, 1.0));
   CandidateFeatures measured;
   measured.sift = left;
   const FeatureLikelihoods fused = Likelihoods(models, measured);
   EXPECT_EQ(fused.per_feature[kSiftFeatureRow], l);
+}
+
+// A vote for a rival is evidence against an object in proportion to how often the object's own
+// descriptors vote for that rival: print that two objects share costs little.
+TEST(FeatureModelsTest, AVoteForARivalCostsWhatTheVoteRatesSay) {
+  const OrganizedCloud image = TexturedImage();
+  const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
+  const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
+  ObjectModelSet models = WithVoteRates(
+      {{SiftOnlyModel("left", left.descriptors), SiftOnlyModel("right", right.descriptors)}});
+  // Right's descriptors vote for left at 0.4: each vote for left is 0.4 / 0.5 as likely under it.
+  models.objects[1].sift.vote_rates = {0.4, 0.5, 0.1};
+  // Five of left's descriptors at five keypoint positions: five votes for left.
+  SiftFeatures five;
+  five.descriptors.resize(5, 128);
+  for (int d = 0; d < left.count() && five.count() < 5; ++d) {
+    if (std::find(five.keypoints_uv.begin(), five.keypoints_uv.end(), left.keypoints_uv[d]) !=
+        five.keypoints_uv.end()) {
+      continue;
+    }
+    five.descriptors.row(five.count()) = left.descriptors.row(d);
+    five.keypoints_uv.push_back(left.keypoints_uv[d]);
+  }
+  ASSERT_EQ(five.count(), 5);
+  const std::vector<double> l = SiftLikelihoods(models, five);
+  EXPECT_DOUBLE_EQ(l[0], 1.0);
+  EXPECT_NEAR(l[1], std::pow(0.8, 5), 1e-12);
+  // With the default rates (0.1 / 0.5 per vote) the same votes put right at the floor.
+  EXPECT_DOUBLE_EQ(SiftLikelihoods(WithVoteRates(models), five)[0], 1.0);
+  EXPECT_DOUBLE_EQ(SiftLikelihoods(WithVoteRates(models), five)[1], kLikelihoodFloor);
 }
 
 // A model centred on measured geometric features, with 1 cm / 10 % sigmas.
@@ -456,6 +509,23 @@ ObjectModel ModelOf(const std::string& name, const GeometricFeatures& f) {
     model.geometric[k] = {.mean = values[k], .sigma = std::max(0.01, 0.1 * std::abs(values[k]))};
   }
   return model;
+}
+
+TEST(FeatureModelsTest, VoteRatesMustBeOnePerObjectAndNoneSummingToOne) {
+  ObjectModelSet models{{ModelOf("a", GeometricFeatures{}), ModelOf("b", GeometricFeatures{})}};
+  std::string error;
+  models.objects[0].sift.vote_rates = {0.5, 0.5};
+  EXPECT_FALSE(models.IsValid(&error));
+  EXPECT_EQ(error,
+            "objects[0].sift.vote_rates: must hold 3 numbers (one per object, then none), got 2");
+  models.objects[0].sift.vote_rates = {0.5, 0.0, 0.5};
+  EXPECT_FALSE(models.IsValid(&error));
+  EXPECT_EQ(error, "objects[0].sift.vote_rates: each must be in (0, 1]");
+  models.objects[0].sift.vote_rates = {0.5, 0.2, 0.2};
+  EXPECT_FALSE(models.IsValid(&error));
+  EXPECT_EQ(error, "objects[0].sift.vote_rates: must sum to 1, got 0.900000");
+  models.objects[0].sift.vote_rates = {0.5, 0.2, 0.3};
+  EXPECT_TRUE(models.IsValid(&error)) << error;
 }
 
 TEST(FeatureModelsTest, LikelihoodsFavourTheMatchingObject) {
@@ -489,6 +559,7 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
   box.colour.sigmas[2] = 0.02;
   box.sift.bank = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80)).descriptors;
   box.sift.ratio = 0.7;
+  box.sift.vote_rates = {0.6, 0.1, 0.3};
   models.objects.push_back(ModelOf("empty", GeometricFeatures{}));
 
   const std::string path = ::testing::TempDir() + "/features_test_models.json";
@@ -512,7 +583,7 @@ TEST(FeatureModelsTest, ModelSetRoundTripsThroughItsFile) {
       }
     }
     EXPECT_EQ(a.sift.ratio, b.sift.ratio);
-    EXPECT_EQ(a.sift.full_match_fraction, b.sift.full_match_fraction);
+    EXPECT_EQ(a.sift.vote_rates, b.sift.vote_rates);
     ASSERT_EQ(a.sift.bank.rows(), b.sift.bank.rows());
     EXPECT_TRUE(a.sift.bank == b.sift.bank);
   }

@@ -28,7 +28,7 @@ CandidateFeatures Sample(double height_m, double top_width_m, double hue_rad, in
   cluster.scattering_index = 1.0;
   cluster.photometric_ratio = 0.5;
   sample.colour = {cluster};
-  sample.sift.keypoints_uv.assign(descriptors, Eigen::Vector2f::Zero());
+  for (int d = 0; d < descriptors; ++d) sample.sift.keypoints_uv.emplace_back(d, 0.0f);
   sample.sift.descriptors = SiftDescriptors::Constant(descriptors, 128, descriptor_value);
   for (int d = 0; d < descriptors; ++d) sample.sift.descriptors(d, d % 128) += 50.0f;
   return sample;
@@ -95,16 +95,48 @@ TEST(ModelTraining, NoViewIsAnInputError) {
 }
 
 TEST(ModelTraining, FittedModelsTellTheirObjectsApartThroughEquationOne) {
+  const std::vector<std::vector<CandidateFeatures>> samples = {
+      {Sample(0.20, 0.06, 0.1, 4, 1.0f), Sample(0.21, 0.06, 0.1, 4, 1.0f)},
+      {Sample(0.08, 0.10, 4.0, 4, 9.0f), Sample(0.09, 0.10, 4.0, 4, 9.0f)}};
   ObjectModelSet set;
-  set.objects.push_back(FitObjectModel(
-      "tall_red", std::vector<CandidateFeatures>{Sample(0.20, 0.06, 0.1, 4, 1.0f),
-                                                 Sample(0.21, 0.06, 0.1, 4, 1.0f)}));
-  set.objects.push_back(FitObjectModel(
-      "short_blue", std::vector<CandidateFeatures>{Sample(0.08, 0.10, 4.0, 4, 9.0f),
-                                                   Sample(0.09, 0.10, 4.0, 4, 9.0f)}));
+  set.objects.push_back(FitObjectModel("tall_red", samples[0]));
+  set.objects.push_back(FitObjectModel("short_blue", samples[1]));
+  const std::vector<std::vector<int>> poses = {{0, 1}, {0, 1}};
+  FitSiftVoteRates(samples, poses, {}, &set);
   const FeatureLikelihoods likelihoods = Likelihoods(set, Sample(0.205, 0.06, 0.12, 4, 1.0f));
+  EXPECT_GT(likelihoods.per_feature[kSiftFeatureRow][0], 0.99);
+  EXPECT_EQ(likelihoods.per_feature[kSiftFeatureRow][1], kLikelihoodFloor);
   EXPECT_GT(Posterior(0, likelihoods, 0.5), 0.9);
   EXPECT_LT(Posterior(1, likelihoods, 0.5), 0.1);
+}
+
+// Vote rates: each view's descriptors are matched with the banks of the other poses, so that a
+// view never votes for itself through its own descriptors; one pseudo-vote per outcome.
+TEST(ModelTraining, VoteRatesLeaveEachViewsOwnPoseOut) {
+  // Two views of each object with the same descriptors, and distinct descriptors per object.
+  const std::vector<std::vector<CandidateFeatures>> samples = {
+      {Sample(0.20, 0.06, 0.1, 4, 1.0f), Sample(0.20, 0.06, 0.1, 4, 1.0f)},
+      {Sample(0.08, 0.10, 4.0, 4, 9.0f), Sample(0.08, 0.10, 4.0, 4, 9.0f)}};
+  ObjectModelSet set;
+  set.objects.push_back(FitObjectModel("a", samples[0]));
+  set.objects.push_back(FitObjectModel("b", samples[1]));
+  // Two poses: each view finds its twin in the other pose and votes for its own object.
+  const std::vector<std::vector<int>> two_poses = {{0, 1}, {0, 1}};
+  FitSiftVoteRates(samples, two_poses, {}, &set);
+  // 8 descriptors + 3 pseudo-votes: 9 / 11 for itself, 1 / 11 each for the rest.
+  ASSERT_EQ(set.objects[0].sift.vote_rates.size(), 3u);
+  EXPECT_DOUBLE_EQ(set.objects[0].sift.vote_rates[0], 9.0 / 11.0);
+  EXPECT_DOUBLE_EQ(set.objects[0].sift.vote_rates[1], 1.0 / 11.0);
+  EXPECT_DOUBLE_EQ(set.objects[1].sift.vote_rates[1], 9.0 / 11.0);
+  // One pose (the same base position under two lights): the own bank is left out whole, so the
+  // descriptors find their nearest neighbours in the other object's bank and vote for it.
+  const std::vector<std::vector<int>> one_pose = {{3, 3}, {0, 1}};
+  FitSiftVoteRates(samples, one_pose, {}, &set);
+  EXPECT_DOUBLE_EQ(set.objects[0].sift.vote_rates[0], 1.0 / 11.0);
+  EXPECT_DOUBLE_EQ(set.objects[0].sift.vote_rates[1], 9.0 / 11.0);
+  EXPECT_DOUBLE_EQ(set.objects[1].sift.vote_rates[1], 9.0 / 11.0);
+  std::string error;
+  EXPECT_TRUE(set.IsValid(&error)) << error;
 }
 
 }  // namespace
