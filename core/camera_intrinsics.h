@@ -4,6 +4,12 @@
 
 namespace cogrec {
 
+// The Kinect v1's depth range in its default mode [m]. The specification says 0.8 m, but the
+// device reads nearer: the nearest reading of the 53 mOSD captures is 0.464 m, and 1 % of their
+// readings under 0.7 m lie under 0.54 m (docs/kinect_model.md, "Near range").
+inline constexpr double kKinectMinRangeM = 0.45;
+inline constexpr double kKinectMaxRangeM = 4.0;
+
 // Pinhole intrinsics of an image in [px]. The optical frame is x right, y down, z forward.
 struct CameraIntrinsics {
   int width = 640;

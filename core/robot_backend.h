@@ -37,8 +37,8 @@ struct CameraCalibration {
   // for none. Recognition uses the images as pinhole images: a camera with notable distortion
   // should publish rectified images.
   std::vector<double> rgb_distortion;
-  double min_range_m = 0.8;
-  double max_range_m = 4.0;
+  double min_range_m = kKinectMinRangeM;
+  double max_range_m = kKinectMaxRangeM;
 };
 
 struct CaptureRequest {

@@ -49,8 +49,8 @@ struct HwBackendParams {
   int freenect_device_index = 0;
   std::string freenect_registration_file;
   // Depth range the search's camera model assumes [m].
-  double min_range_m = 0.8;
-  double max_range_m = 4.0;
+  double min_range_m = kKinectMinRangeM;
+  double max_range_m = kKinectMaxRangeM;
   // Timeouts [s]: the master, action server and first camera_info at start; a capture; a TF
   // lookup.
   double connect_timeout_s = 5.0;

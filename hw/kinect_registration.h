@@ -29,8 +29,8 @@ struct KinectRegistration {
   // IR projector to IR camera [m].
   double baseline_m = 0.075;
   // Readings outside [min_range_m, max_range_m] are dropped [m].
-  double min_range_m = 0.8;
-  double max_range_m = 4.0;
+  double min_range_m = kKinectMinRangeM;
+  double max_range_m = kKinectMaxRangeM;
 
   // Error names the field and the rule ("baseline_m: must be positive").
   bool IsValid(std::string* error) const;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "core/camera_intrinsics.h"
 #include "core/pose.h"
 
 namespace cogrec::search {
@@ -31,8 +32,8 @@ struct CameraModel {
   double fov_h_rad = 58.5 * M_PI / 180.0;
   double fov_v_rad = 45.6 * M_PI / 180.0;
   // Depth range the recognizer can use [m].
-  double min_range_m = 0.8;
-  double max_range_m = 4.0;
+  double min_range_m = kKinectMinRangeM;
+  double max_range_m = kKinectMaxRangeM;
   // Robot base radius [m], inflated around obstacles for navigation.
   double base_radius_m = 0.25;
 

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "core/camera_intrinsics.h"
+
 namespace cogrec {
 class YamlReader;
 }
@@ -17,10 +19,11 @@ struct KinectParams {
   // Depth (IR) camera and RGB camera focal lengths [px].
   double depth_focal_px = 580.0;
   double rgb_focal_px = 525.0;
-  // Working range [m]; near mode is 0.4 to 3.0.
+  // Working range [m] (kKinectMinRangeM: what the device reads, not its 0.8 m specification);
+  // near mode is 0.4 to 3.0.
   bool near_mode = false;
-  double min_range_m = 0.8;
-  double max_range_m = 4.0;
+  double min_range_m = kKinectMinRangeM;
+  double max_range_m = kKinectMaxRangeM;
   double near_min_range_m = 0.4;
   double near_max_range_m = 3.0;
   // Projector to IR camera baseline along the depth frame's +x [m].

@@ -61,9 +61,10 @@ TEST(SearchFieldOfViewTest, HandComputedAngles) {
   EXPECT_TRUE(InFieldOfView(camera, X_WC, {2.0, 0.0, 0.4}));
   // Behind the camera.
   EXPECT_FALSE(InFieldOfView(camera, X_WC, {-2.0, 0.0, 1.2}));
-  // Range: 0.5 m ahead is in view but nearer than 0.8 m.
-  EXPECT_TRUE(InFieldOfView(camera, X_WC, {0.5, 0.0, 1.2}));
-  EXPECT_FALSE(InViewAndRange(camera, X_WC, {0.5, 0.0, 1.2}));
+  // Range: 0.4 m ahead is in view but nearer than 0.45 m; 0.6 m is in range.
+  EXPECT_TRUE(InFieldOfView(camera, X_WC, {0.4, 0.0, 1.2}));
+  EXPECT_FALSE(InViewAndRange(camera, X_WC, {0.4, 0.0, 1.2}));
+  EXPECT_TRUE(InViewAndRange(camera, X_WC, {0.6, 0.0, 1.2}));
   EXPECT_FALSE(InViewAndRange(camera, X_WC, {4.5, 0.0, 1.2}));
 }
 

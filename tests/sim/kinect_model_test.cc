@@ -67,7 +67,7 @@ TEST_F(KinectModelTest, PlaneRendersToItsDepthWithinOneQuantisationStep) {
 
 TEST_F(KinectModelTest, RangeCutRemovesReadingsOutsideTheWorkingRange) {
   const std::vector<std::size_t> window = testing::CentreWindow(640, 480, 100);
-  for (double z : {0.6, 0.75, 4.3, 5.0}) {
+  for (double z : {0.3, 0.42, 4.3, 5.0}) {
     RenderWall(z);
     MakeDepth(kinect_);
     double mean = 0, sigma = 0;
@@ -76,16 +76,17 @@ TEST_F(KinectModelTest, RangeCutRemovesReadingsOutsideTheWorkingRange) {
     EXPECT_EQ(n, 0u) << "a wall at " << z << " m must give no reading";
     for (std::size_t i : window) EXPECT_EQ(raw_[i], RgbdFrame::kNoDisparity);
   }
-  RenderWall(0.85);
+  // The device reads from about 0.46 m (kKinectMinRangeM), not from its specified 0.8 m.
+  RenderWall(0.5);
   MakeDepth(kinect_);
   double mean = 0, sigma = 0;
   std::size_t n = 0;
   testing::MeanAndSigma(depth_m_, window, &mean, &sigma, &n);
-  EXPECT_GT(n, window.size() * 9 / 10) << "0.85 m is inside the default range";
+  EXPECT_GT(n, window.size() * 9 / 10) << "0.5 m is inside the default range";
 
   KinectParams near_params;
   near_params.near_mode = true;
-  RenderWall(0.6);
+  RenderWall(0.42);
   MakeDepth(KinectModel(near_params));
   testing::MeanAndSigma(depth_m_, window, &mean, &sigma, &n);
   EXPECT_GT(n, window.size() * 9 / 10) << "near mode reads from 0.4 m";

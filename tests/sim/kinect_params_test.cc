@@ -32,8 +32,8 @@ TEST(KinectParamsTest, EachRuleNamesItsField) {
             "height: must be a positive whole number, got -480");
   EXPECT_EQ(ErrorOf([](KinectParams* p) { p->depth_focal_px = 0.0; }),
             "depth_focal_px: must be a positive number, got 0");
-  EXPECT_EQ(ErrorOf([](KinectParams* p) { p->max_range_m = 0.5; }),
-            "max_range_m: must be greater than min_range_m (0.8), got 0.5");
+  EXPECT_EQ(ErrorOf([](KinectParams* p) { p->max_range_m = 0.4; }),
+            "max_range_m: must be greater than min_range_m (0.45), got 0.4");
   EXPECT_EQ(ErrorOf([](KinectParams* p) { p->near_min_range_m = 3.5; }),
             "near_max_range_m: must be greater than near_min_range_m (3.5), got 3");
   EXPECT_EQ(ErrorOf([](KinectParams* p) { p->disparity_offset = 2048.0; }),

@@ -342,8 +342,8 @@ TEST_F(WorldConfigTest, KinectOverridesAreChecked) {
   };
   EXPECT_EQ(ErrorOf(with("{max_incidence_deg: 95}")),
             World() + ": kinect.max_incidence_deg: must be in (0, 90], got 95");
-  EXPECT_EQ(ErrorOf(with("{max_range_m: 0.5}")),
-            World() + ": kinect.max_range_m: must be greater than min_range_m (0.8), got 0.5");
+  EXPECT_EQ(ErrorOf(with("{max_range_m: 0.4}")),
+            World() + ": kinect.max_range_m: must be greater than min_range_m (0.45), got 0.4");
   EXPECT_EQ(ErrorOf(with("{rgb_max_gain: 0.5}")),
             World() + ": kinect.rgb_max_gain: must be at least 1, got 0.5");
   EXPECT_EQ(ErrorOf(with("{axial_noise_a_m: -0.001}")),
