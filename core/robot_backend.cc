@@ -70,6 +70,15 @@ MoveResult RobotBackend::MoveBase(const MoveGoal& goal) {
   return DoMoveBase(goal);
 }
 
+std::string HeadStoppedMessage(const HeadResult& result, double pan_rad, double tilt_rad,
+                               double timeout_s) {
+  char within[32];
+  std::snprintf(within, sizeof(within), "%.1f s", timeout_s);
+  return "the head stopped at pan " + Degrees(result.pan_rad) + ", tilt " +
+         Degrees(result.tilt_rad) + " for pan " + Degrees(pan_rad) + ", tilt " +
+         Degrees(tilt_rad) + " within " + within;
+}
+
 HeadResult RobotBackend::SetPanTilt(double pan_rad, double tilt_rad, double timeout_s) {
   const HeadLimits limits = head_limits();
   COGREC_CHECK(limits.Contains(pan_rad, tilt_rad),

@@ -109,6 +109,10 @@ struct HeadResult {
   double duration_s = 0.0;  // on the robot's clock [s]
   std::string message;
 };
+// A kNotReached result's message, the same on every backend: "the head stopped at pan 10.0 deg,
+// tilt -5.0 deg for pan 20.0 deg, tilt -10.0 deg within 1.0 s".
+std::string HeadStoppedMessage(const HeadResult& result, double pan_rad, double tilt_rad,
+                               double timeout_s);
 
 // The one contract between the robot software and a robot: the simulated test bench (sim/) and
 // the real robot (hw/) both implement it, and nothing above can tell which one it talks to.
@@ -120,15 +124,23 @@ class RobotBackend {
   RobotBackend& operator=(const RobotBackend&) = delete;
 
   // One RGB-D frame with intrinsics, per-stream times and the camera poses in W at those times.
-  // Aborts when request.timeout_s is negative.
+  // On kOk: the RGB image and the registered depth are on the grid of frame.rgb_intrinsics,
+  // which is camera_calibration().rgb; each stream's time is later than the previous frame's
+  // and no later than now_s(); with request.after_last_motion, both times are no earlier than
+  // the end of the last MoveBase or SetPanTilt (the robot's clock before that call plus its
+  // duration_s). Otherwise returns after about the timeout at most. Aborts when
+  // request.timeout_s is negative.
   CaptureResult Capture(const CaptureRequest& request = {});
 
-  // Drives the base to goal.pose and returns how that ended. Aborts on a non-finite pose or a
-  // timeout that is not positive.
+  // Drives the base to goal.pose and returns how that ended, after about goal.timeout_s at most
+  // (kTimedOut, the goal cancelled). final_pose is where base_pose() then is. Aborts on a
+  // non-finite pose or a timeout that is not positive.
   MoveResult MoveBase(const MoveGoal& goal);
 
-  // Points the head and waits until it settles or timeout_s [s] passes. An angle outside
-  // head_limits() is a bug of the caller and aborts.
+  // Points the head and waits until it settles (kReached: both joints within the robot's
+  // tolerance of the command) or timeout_s [s] passes (kNotReached, returned after about
+  // timeout_s with the angles the joints were at). An angle outside head_limits() is a bug of
+  // the caller and aborts.
   HeadResult SetPanTilt(double pan_rad, double tilt_rad,
                         double timeout_s = MotionTimeouts{}.head_s);
 

@@ -70,7 +70,7 @@ class FreenectCamera::Impl {
   explicit Impl(const FreenectCameraParams& params);
   ~Impl();
 
-  FreenectCapture Capture();
+  FreenectCapture Capture(double timeout_s);
   void SetTiltDegrees(double tilt_deg);
   std::optional<double> tilt_degrees() const;
 
@@ -288,11 +288,11 @@ void FreenectCamera::Impl::EventLoop() {
   }
 }
 
-FreenectCapture FreenectCamera::Impl::Capture() {
+FreenectCapture FreenectCamera::Impl::Capture(double timeout_s) {
   FreenectCapture capture;
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double>(params_.capture_timeout_s));
+                                    std::chrono::duration<double>(timeout_s));
   const int dropped_before = [&] {
     std::lock_guard<std::mutex> lock(mutex_);
     return dropped_;
@@ -315,7 +315,7 @@ FreenectCapture FreenectCamera::Impl::Capture() {
       char text[256];
       std::snprintf(text, sizeof(text),
                     "Kinect %d: no complete RGB-D frame within %.1f s (%s since the last one)",
-                    params_.device_index, params_.capture_timeout_s,
+                    params_.device_index, timeout_s,
                     depth_.sequence > consumed_depth_ ? "no new RGB image" : "no new depth image");
       capture.message = text;
       if (failing_since_) {
@@ -366,7 +366,13 @@ std::optional<double> FreenectCamera::Impl::tilt_degrees() const {
 FreenectCamera::FreenectCamera(const FreenectCameraParams& params)
     : impl_(std::make_unique<Impl>(params)) {}
 FreenectCamera::~FreenectCamera() = default;
-FreenectCapture FreenectCamera::Capture() { return impl_->Capture(); }
+FreenectCapture FreenectCamera::Capture() {
+  return impl_->Capture(impl_->params_.capture_timeout_s);
+}
+FreenectCapture FreenectCamera::Capture(double timeout_s) {
+  COGREC_CHECK(timeout_s > 0.0, "FreenectCamera::Capture: timeout_s must be positive");
+  return impl_->Capture(timeout_s);
+}
 void FreenectCamera::SetTiltDegrees(double tilt_deg) { impl_->SetTiltDegrees(tilt_deg); }
 std::optional<double> FreenectCamera::tilt_degrees() const { return impl_->tilt_degrees(); }
 const KinectRegistration& FreenectCamera::registration() const { return impl_->registration_; }

@@ -63,8 +63,10 @@ class FreenectCamera {
   FreenectCamera(const FreenectCamera&) = delete;
   FreenectCamera& operator=(const FreenectCamera&) = delete;
 
-  // The next RGB and depth images that both arrive after the previous capture's, converted.
+  // The next RGB and depth images that both arrive after the previous capture's, converted;
+  // kTimeout after params.capture_timeout_s, or after timeout_s [s] (positive) when given.
   FreenectCapture Capture();
+  FreenectCapture Capture(double timeout_s);
 
   // Commands the tilt motor [deg, positive up]; InputError outside [tilt_min_deg, tilt_max_deg].
   // Returns once the command is sent (the motor then takes up to a second to settle).

@@ -38,12 +38,6 @@ std::string Seconds(double s) {
   return text;
 }
 
-std::string Degrees(double rad) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.1f deg", rad * 180.0 / M_PI);
-  return text;
-}
-
 RigidTransform ToEigen(const geometry_msgs::Transform& t) {
   RigidTransform X = RigidTransform::Identity();
   X.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
@@ -166,7 +160,7 @@ class RosBackend::Impl {
     } catch (const RobotError& e) {
       throw InputError(std::string("hw: ") + e.what());
     }
-    motion_end_ = ros::Time::now();
+    MotionEnded();
   }
 
   ~Impl() {
@@ -214,7 +208,7 @@ class RosBackend::Impl {
     result.travel_m =
         std::hypot(result.final_pose.x_m - start.x_m, result.final_pose.y_m - start.y_m);
     result.stops_xy_W.emplace_back(result.final_pose.x_m, result.final_pose.y_m);
-    motion_end_ = ros::Time::now();
+    MotionEnded();
     result.duration_s = (motion_end_ - t0).toSec();
     return result;
   }
@@ -247,9 +241,7 @@ class RosBackend::Impl {
       if (ros::WallTime::now() >= deadline) {
         result.status = HeadResult::Status::kNotReached;
         result.message =
-            head_ ? "the head stopped at pan " + Degrees(result.pan_rad) + ", tilt " +
-                        Degrees(result.tilt_rad) + " for pan " + Degrees(pan_rad) + ", tilt " +
-                        Degrees(tilt_rad) + " within " + Seconds(timeout_s)
+            head_ ? HeadStoppedMessage(result, pan_rad, tilt_rad, timeout_s)
                   : "no " + params_.joint_states_topic + " with joints " + params_.pan_joint +
                         " and " + params_.tilt_joint + " within " + Seconds(timeout_s);
         break;
@@ -257,7 +249,7 @@ class RosBackend::Impl {
       changed_.wait_for(lock, std::chrono::milliseconds(20));
     }
     lock.unlock();
-    motion_end_ = ros::Time::now();
+    MotionEnded();
     result.duration_s = (motion_end_ - t0).toSec();
     return result;
   }
@@ -390,7 +382,9 @@ class RosBackend::Impl {
 
   CaptureResult CaptureRos(const CaptureRequest& request, double timeout_s) {
     CaptureResult result;
-    const ros::Time after = request.after_last_motion ? motion_end_ : last_frame_;
+    // Newer than the last frame always (a retry after a dropped frame waits for new images).
+    const ros::Time after =
+        request.after_last_motion ? std::max(motion_end_, last_frame_) : last_frame_;
     sensor_msgs::Image::ConstPtr rgb, depth;
     sensor_msgs::CameraInfo::ConstPtr info;
     {
@@ -447,9 +441,10 @@ class RosBackend::Impl {
   CaptureResult CaptureFreenect(const CaptureRequest& request, double timeout_s) {
     CaptureResult result;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    const ros::Time after = motion_end_;
     for (;;) {
-      FreenectCapture capture = freenect_->Capture();
+      const double left_s =
+          std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+      FreenectCapture capture = freenect_->Capture(std::max(left_s, 1e-3));
       if (capture.status == FreenectCapture::Status::kTimeout) {
         result.status = CaptureResult::Status::kTimeout;
         result.message = capture.message;
@@ -460,11 +455,14 @@ class RosBackend::Impl {
         result.message = capture.message;
         return result;
       }
-      // libfreenect's times are the host's steady clock: a frame is newer than the motion when
-      // it is captured after it ended in ROS time.
-      const ros::Time taken = ros::Time::now();
-      if (!request.after_last_motion || taken > after + ros::Duration(0.1)) {
+      // libfreenect's times are the host's steady clock: both images must have arrived after
+      // the motion ended on that clock; their times go to ROS time by the clocks' offset now.
+      if (!request.after_last_motion || (capture.rgb_time_s > motion_end_steady_s_ &&
+                                         capture.depth_time_s > motion_end_steady_s_)) {
+        const double ros_minus_steady_s = ros::Time::now().toSec() - SteadySeconds();
         result.frame = std::move(capture.frame);
+        result.frame.rgb_time_s = capture.rgb_time_s + ros_minus_steady_s;
+        result.frame.depth_time_s = capture.depth_time_s + ros_minus_steady_s;
         try {
           result.frame.X_WC = LookUp(params_.camera_frame, ros::Time(0), params_.transform_timeout_s);
           result.frame.X_WD = LookUp(params_.depth_frame, ros::Time(0), params_.transform_timeout_s);
@@ -473,8 +471,6 @@ class RosBackend::Impl {
           result.status = CaptureResult::Status::kDropped;
           result.message = e.what();
         }
-        result.frame.rgb_time_s = taken.toSec();
-        result.frame.depth_time_s = taken.toSec();
         return result;
       }
       if (std::chrono::steady_clock::now() > deadline) {
@@ -483,6 +479,18 @@ class RosBackend::Impl {
         return result;
       }
     }
+  }
+
+  // The steady clock as libfreenect's frame times count it [s].
+  static double SteadySeconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+
+  // A motion ended now: on ROS time, and on the steady clock for libfreenect's frames.
+  void MotionEnded() {
+    motion_end_ = ros::Time::now();
+    motion_end_steady_s_ = SteadySeconds();
   }
 
   const HwBackendParams params_;
@@ -495,8 +503,10 @@ class RosBackend::Impl {
   std::unique_ptr<FreenectCamera> freenect_;
   ros::Publisher pan_publisher_, tilt_publisher_;
   std::vector<ros::Subscriber> subscribers_;
-  // When the last base or head motion ended, and the last frame's newest image (ROS time).
+  // When the last base or head motion ended, and the last frame's newest image (ROS time); the
+  // motion's end on the steady clock.
   ros::Time motion_end_, last_frame_;
+  double motion_end_steady_s_ = 0.0;
 
   // What the callbacks (the spinner's threads) hand over.
   mutable std::mutex mutex_;

@@ -140,7 +140,6 @@ HeadResult SimBackend::DoSetPanTilt(double pan_rad, double tilt_rad, double time
     tilt_rad_ += t * (tilt_rad - tilt_rad_);
     result.duration_s = timeout_s;
     result.status = HeadResult::Status::kNotReached;
-    result.message = "the head did not settle within its timeout";
   } else {
     pan_rad_ = pan_rad;
     tilt_rad_ = tilt_rad;
@@ -148,6 +147,9 @@ HeadResult SimBackend::DoSetPanTilt(double pan_rad, double tilt_rad, double time
   }
   result.pan_rad = pan_rad_;
   result.tilt_rad = tilt_rad_;
+  if (result.status == HeadResult::Status::kNotReached) {
+    result.message = HeadStoppedMessage(result, pan_rad, tilt_rad, timeout_s);
+  }
   time_s_ += result.duration_s;
   if (moves) motion_end_s_ = time_s_;
   return result;
