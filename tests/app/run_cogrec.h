@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -43,12 +44,14 @@ inline RunResult RunCogrec(const std::string& args) {
   return result;
 }
 
-// A fresh, empty directory for the running test, TMP/PREFIX_PID_TEST (the caller removes it).
+// A fresh, empty directory for the running test, TMP/PREFIX_PID_TEST (the caller removes it; a
+// parameterized test's "/" in its name becomes "_").
 inline std::filesystem::path FreshTestDir(const std::string& prefix) {
+  std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::replace(test.begin(), test.end(), '/', '_');
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() /
-      (prefix + "_" + std::to_string(::getpid()) + "_" +
-       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+      (prefix + "_" + std::to_string(::getpid()) + "_" + test);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

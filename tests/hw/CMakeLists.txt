@@ -22,10 +22,15 @@ if(COGREC_HAVE_ROS)
   set_target_properties(test_robot_node PROPERTIES CXX_STANDARD 17
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(test_robot_node PRIVATE cogrec_test_robot_bench PkgConfig::ROS1)
+  # A master and the test robot node, started and stopped by pid (tests/hw/ros/ros_test_robot.h).
+  add_library(cogrec_test_ros_robot STATIC ros/ros_test_robot.cc)
+  target_include_directories(cogrec_test_ros_robot PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(cogrec_test_ros_robot PRIVATE
+    TEST_ROBOT_NODE="$<TARGET_FILE:test_robot_node>" COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(cogrec_test_ros_robot test_robot_node)
   cogrec_add_test(NAME ros_backend_test SOURCES ros_backend_test.cc
-    LIBS nlohmann_json::nlohmann_json LABELS ros slow
+    LIBS cogrec_test_ros_robot nlohmann_json::nlohmann_json LABELS ros slow
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE)
-  target_compile_definitions(ros_backend_test PRIVATE
-    TEST_ROBOT_NODE="$<TARGET_FILE:test_robot_node>")
-  add_dependencies(ros_backend_test cogrec object_models test_robot_node)
+  add_dependencies(ros_backend_test cogrec object_models)
+
 endif()

@@ -1,90 +1,32 @@
 // The ROS 1 backend against a real master on loopback and the test robot node (label `ros`):
 // the case study through ROS finds the cup as the sim does; a camera that stops, an aborted goal
 // and missing TF. Every process started here is stopped by its pid.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_cogrec.h"
+#include "tests/hw/ros/ros_test_robot.h"
 
 namespace cogrec {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A TCP port nobody listens on now.
-int FreePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
-  socklen_t length = sizeof(address);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  ::close(fd);
-  return ntohs(address.sin_port);
-}
-
-bool Listening(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
-  ::close(fd);
-  return ok;
-}
-
-// A child process in its own group, output to `log`; stopped by its pid.
-pid_t Start(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execvp(argv[0], argv.data());
-    std::_Exit(127);
-  }
-  return pid;
-}
-
-void Stop(pid_t pid) {
-  if (pid <= 0) return;
-  ::kill(pid, SIGTERM);
-  for (int k = 0; k < 50; ++k) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-}
-
 class RosBackendTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("command -v rosmaster > /dev/null 2>&1") != 0) {
+    if (!testing::RosmasterInstalled()) {
       GTEST_SKIP() << "rosmaster is not installed (python3-rosmaster)";
     }
     dir_ = fs::temp_directory_path() /
@@ -92,35 +34,17 @@ class RosBackendTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    port_ = FreePort();
-    master_uri_ = "http://127.0.0.1:" + std::to_string(port_) + "/";
-    ::setenv("ROS_MASTER_URI", master_uri_.c_str(), 1);
-    ::setenv("ROS_IP", "127.0.0.1", 1);
-    ::setenv("ROS_HOME", dir_.c_str(), 1);
-    master_ = Start({"rosmaster", "--core", "-p", std::to_string(port_)}, dir_ / "master.log");
-    for (int k = 0; k < 100 && !Listening(port_); ++k) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ASSERT_TRUE(Listening(port_)) << "rosmaster did not start on port " << port_;
+    master_ = std::make_unique<testing::RosMaster>(dir_);
   }
 
   void TearDown() override {
-    Stop(robot_);
-    Stop(master_);
+    robot_.reset();
+    master_.reset();
     if (!HasFailure()) fs::remove_all(dir_);
   }
 
-  void StartRobot(std::vector<std::string> extra) {
-    const fs::path ready = dir_ / "robot.ready";
-    std::vector<std::string> args = {TEST_ROBOT_NODE, "--world",
-                                     std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml",
-                                     "--seed", "7", "--ready", ready.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    robot_ = Start(args, dir_ / "robot.log");
-    for (int k = 0; k < 300 && !fs::exists(ready); ++k) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ASSERT_TRUE(fs::exists(ready)) << "the test robot did not start; see " << dir_ / "robot.log";
+  void StartRobot(const std::vector<std::string>& extra) {
+    robot_ = std::make_unique<testing::TestRobotNode>(dir_, extra);
   }
 
   testing::RunResult RunCaseStudy() {
@@ -134,9 +58,8 @@ class RosBackendTest : public ::testing::Test {
   }
 
   fs::path dir_;
-  int port_ = 0;
-  std::string master_uri_;
-  pid_t master_ = -1, robot_ = -1;
+  std::unique_ptr<testing::RosMaster> master_;
+  std::unique_ptr<testing::TestRobotNode> robot_;
 };
 
 TEST_F(RosBackendTest, TheCaseStudyThroughRosFindsTheCupAsTheSimDoes) {
@@ -187,7 +110,7 @@ TEST_F(RosBackendTest, AnAbortedGoalMakesTheSearchTakeTheNextPose) {
       << motion;
   EXPECT_NE(result["status"], "the base failed to move");
   // The robot got the aborted goal, then another pose, where the second look was taken.
-  std::ifstream log(dir_ / "robot.log");
+  std::ifstream log(robot_->log());
   std::vector<std::array<double, 2>> goals;
   std::vector<std::string> outcomes;
   for (std::string word; log >> word;) {

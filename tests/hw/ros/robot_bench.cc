@@ -41,6 +41,10 @@ RigidTransform RobotBench::X_BC(double pan_rad, double tilt_rad) const {
   return impl_->bench.robot().X_WRgb(RigidTransform::Identity(), pan_rad, tilt_rad);
 }
 
+RigidTransform RobotBench::X_BD(double pan_rad, double tilt_rad) const {
+  return impl_->bench.robot().X_WDepth(RigidTransform::Identity(), pan_rad, tilt_rad);
+}
+
 RobotBench::View RobotBench::Render(const BasePose2d& base, double pan_rad, double tilt_rad) {
   sim::SimFrame frame = impl_->bench.Capture(base, pan_rad, tilt_rad);
   View view;

@@ -32,8 +32,9 @@ class RobotBench {
     RigidTransform X_BC = RigidTransform::Identity();  // RGB optical frame in the base frame
   };
   View Render(const BasePose2d& base, double pan_rad, double tilt_rad);
-  // The RGB optical frame in the base frame for a head pose.
+  // The RGB and the depth optical frame in the base frame for a head pose.
   RigidTransform X_BC(double pan_rad, double tilt_rad) const;
+  RigidTransform X_BD(double pan_rad, double tilt_rad) const;
 
  private:
   struct Impl;

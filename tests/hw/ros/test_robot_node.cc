@@ -5,10 +5,13 @@
 // after the last motion, so that its frames are the bench's captures in the sim's order.
 //
 //   test_robot_node --world FILE --seed N [--abort-goals K] [--camera-stops-after N] [--no-tf]
-//                   [--ready FILE]
+//                   [--stream] [--images N] [--head-stops-short RAD] [--ready FILE]
 //
 // --abort-goals K: the first K goals end aborted; --camera-stops-after N: no images after the
-// N-th look's; --no-tf: no map -> base_link; --ready FILE: written once everything is up.
+// N-th look's; --no-tf: no map -> base_link; --stream: a frame whenever the robot is still, with
+// or without a head command since the last motion (a camera that streams); --images N: no images
+// after the first N; --head-stops-short RAD: each head joint settles RAD short of its command
+// (a head that does not reach it); --ready FILE: written once everything is up.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -50,6 +53,9 @@ struct Options {
   int abort_goals = 0;
   int camera_stops_after = -1;
   bool tf = true;
+  bool stream = false;
+  int images = -1;
+  double head_stops_short_rad = 0.0;
 };
 
 Options Parse(int argc, char** argv) {
@@ -68,6 +74,9 @@ Options Parse(int argc, char** argv) {
     else if (arg == "--abort-goals") options.abort_goals = std::stoi(value());
     else if (arg == "--camera-stops-after") options.camera_stops_after = std::stoi(value());
     else if (arg == "--no-tf") options.tf = false;
+    else if (arg == "--stream") options.stream = true;
+    else if (arg == "--images") options.images = std::stoi(value());
+    else if (arg == "--head-stops-short") options.head_stops_short_rad = std::stod(value());
     else if (arg == "--ready") options.ready = value();
     else if (arg.rfind("__", 0) != 0) {
       std::fprintf(stderr, "test_robot_node: unknown argument %s\n", arg.c_str());
@@ -102,14 +111,20 @@ double Toward(double from, double to, double step) {
   return std::abs(to - from) <= step ? to : from + std::copysign(step, to - from);
 }
 
+// Where a joint at `from` settles for `command` when it stops `short_rad` short of it.
+double Settles(double from, double command, double short_rad) {
+  if (std::abs(command - from) <= short_rad) return from;
+  return command - std::copysign(short_rad, command - from);
+}
+
 class TestRobot {
  public:
   TestRobot(const Options& options, ros::NodeHandle& node)
       : options_(options), bench_(options.world, options.seed), node_(node),
         server_(node, "move_base", [this](const auto& goal) { Execute(goal); }, false) {
     base_ = bench_.start();
-    pan_ = pan_command_ = bench_.start_pan_rad();
-    tilt_ = tilt_command_ = bench_.start_tilt_rad();
+    pan_ = pan_target_ = bench_.start_pan_rad();
+    tilt_ = tilt_target_ = bench_.start_tilt_rad();
     rgb_ = node.advertise<sensor_msgs::Image>("/camera/rgb/image_color", 2);
     depth_ = node.advertise<sensor_msgs::Image>("/camera/depth_registered/image_raw", 2);
     info_ = node.advertise<sensor_msgs::CameraInfo>("/camera/rgb/camera_info", 2);
@@ -117,13 +132,13 @@ class TestRobot {
     pan_sub_ = node.subscribe<std_msgs::Float64>(
         "/head/pan_controller/command", 2, [this](const std_msgs::Float64::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
-          pan_command_ = m->data;
+          pan_target_ = Settles(pan_, m->data, options_.head_stops_short_rad);
           Commanded();
         });
     tilt_sub_ = node.subscribe<std_msgs::Float64>(
         "/head/tilt_controller/command", 2, [this](const std_msgs::Float64::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex_);
-          tilt_command_ = m->data;
+          tilt_target_ = Settles(tilt_, m->data, options_.head_stops_short_rad);
           Commanded();
         });
     server_.start();
@@ -134,8 +149,8 @@ class TestRobot {
     const ros::Time stamp = ros::Time::now();
     std::unique_lock<std::mutex> lock(mutex_);
     const double head_step = kHeadRateRadps / kRateHz;
-    pan_ = Toward(pan_, pan_command_, head_step);
-    tilt_ = Toward(tilt_, tilt_command_, head_step);
+    pan_ = Toward(pan_, pan_target_, head_step);
+    tilt_ = Toward(tilt_, tilt_target_, head_step);
     if (goal_) {
       const double dx = goal_->x_m - base_.x_m, dy = goal_->y_m - base_.y_m;
       const double left = std::hypot(dx, dy), step = kBaseSpeedMps / kRateHz;
@@ -150,9 +165,9 @@ class TestRobot {
     const BasePose2d base = base_;
     const double pan = pan_, tilt = tilt_;
     // Pan and tilt come as two messages: a look waits a little for both.
-    const bool still = !goal_ && pan_ == pan_command_ && tilt_ == tilt_command_ &&
+    const bool still = !goal_ && pan_ == pan_target_ && tilt_ == tilt_target_ &&
                        (stamp - last_command_).toSec() >= kCommandSettleS;
-    const bool render = still && commanded_ && !view_ &&
+    const bool render = still && (commanded_ || options_.stream) && !view_ &&
                         (options_.camera_stops_after < 0 || looks_ < options_.camera_stops_after);
     const std::uint64_t generation = generation_;
     std::shared_ptr<const RobotBench::View> view = view_;
@@ -163,6 +178,8 @@ class TestRobot {
     }
     broadcaster_.sendTransform(
         Stamped(bench_.X_BC(pan, tilt), "base_link", "camera_rgb_optical_frame", stamp));
+    broadcaster_.sendTransform(
+        Stamped(bench_.X_BD(pan, tilt), "base_link", "camera_depth_optical_frame", stamp));
     sensor_msgs::JointState joints;
     joints.header.stamp = stamp;
     joints.name = {"head_pan_joint", "head_tilt_joint"};
@@ -180,7 +197,11 @@ class TestRobot {
       lock.unlock();
     }
     // Images at 10 Hz (every third tick): enough for a robot that waits for a still frame.
-    if (view && still && ++ticks_ % 3 == 0) PublishView(*view, stamp);
+    if (view && still && ++ticks_ % 3 == 0 &&
+        (options_.images < 0 || published_ < options_.images)) {
+      PublishView(*view, stamp);
+      ++published_;
+    }
   }
 
  private:
@@ -278,11 +299,13 @@ class TestRobot {
   int served_ = 0;
   int looks_ = 0;
   int ticks_ = 0;
+  int published_ = 0;
 
   std::mutex mutex_;
   BasePose2d base_;
   std::optional<BasePose2d> goal_;
-  double pan_ = 0.0, tilt_ = 0.0, pan_command_ = 0.0, tilt_command_ = 0.0;
+  // The joints and where they are going (the command, or short of it).
+  double pan_ = 0.0, tilt_ = 0.0, pan_target_ = 0.0, tilt_target_ = 0.0;
   // A head command came since the last base motion; the frame of that look once rendered.
   bool commanded_ = false;
   ros::Time last_command_;
