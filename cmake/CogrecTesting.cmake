@@ -1,10 +1,15 @@
 # cogrec_add_test(NAME name SOURCES a.cc ... LIBS lib ... [LABELS slow real_data ...]
-#                 [PROPERTIES NAME VALUE ...])
+#                 [PROPERTIES NAME VALUE ...] [LAUNCHER command arg ...])
 # Builds one GoogleTest binary and registers each of its tests with CTest. Tests run from the
 # source tree root so that worlds/ and models/ resolve; COGREC_SHARED_DIR points at ../shared.
+# LAUNCHER: the binary is started through this command, for listing its tests and running them.
 function(cogrec_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS;PROPERTIES;LAUNCHER" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
+  if(ARG_LAUNCHER)
+    # gtest_discover_tests reads it when called.
+    set_target_properties(${ARG_NAME} PROPERTIES CROSSCOMPILING_EMULATOR "${ARG_LAUNCHER}")
+  endif()
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Tests include each other's helpers as "tests/...".
   target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR})

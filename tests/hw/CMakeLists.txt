@@ -33,4 +33,18 @@ if(COGREC_HAVE_ROS)
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE)
   add_dependencies(ros_backend_test cogrec object_models)
 
+  # The backend contract (tests/core/robot_backend_contract.h) on the ROS backend, the camera on
+  # ROS topics; and with the camera through libfreenect, run with fakenect's library (what
+  # /usr/bin/fakenect sets) on a dump the test writes.
+  cogrec_add_test(NAME ros_backend_contract_test SOURCES ros_backend_contract_test.cc
+    LIBS cogrec_test_backend_contract cogrec_test_ros_robot cogrec_hw cogrec_sim
+         nlohmann_json::nlohmann_json
+    LABELS ros PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  cogrec_add_test(NAME freenect_backend_contract_test SOURCES ros_backend_contract_test.cc
+    LIBS cogrec_test_backend_contract cogrec_test_ros_robot cogrec_hw cogrec_sim
+         nlohmann_json::nlohmann_json
+    LABELS ros fakenect PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    LAUNCHER /usr/bin/env LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/fakenect/)
+  target_compile_definitions(freenect_backend_contract_test PRIVATE COGREC_CONTRACT_FREENECT)
+  add_dependencies(freenect_backend_contract_test cogrec object_models)
 endif()

@@ -9,3 +9,5 @@ cogrec_add_test(NAME parallel_rows_test SOURCES parallel_rows_test.cc LIBS Threa
 cogrec_add_test(NAME renderer_test SOURCES renderer_test.cc LIBS cogrec_sim)
 add_dependencies(mesh_test cogrec_make_models)
 cogrec_add_test(NAME test_bench_test SOURCES test_bench_test.cc LIBS cogrec_sim LABELS slow)
+cogrec_add_test(NAME sim_backend_contract_test SOURCES sim_backend_contract_test.cc
+  LIBS cogrec_test_backend_contract cogrec_sim LABELS slow)

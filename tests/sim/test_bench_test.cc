@@ -213,7 +213,9 @@ TEST(TestBenchTest, GroundTruthViewsLeaveTheSceneWhole) {
   EXPECT_EQ(bench.UnoccludedPixelCount(65000, X_WC), 0) << "no such object";
 }
 
-TEST(SimBackendTest, HonoursTheBackendContract) {
+// What the bench adds to the backend contract (tests/sim/sim_backend_contract_test.cc): the
+// base stops at furniture, frames come on the Kinect's 30 Hz clock, the camera pose is the URDF's.
+TEST(SimBackendTest, StopsAtFurnitureAndFramesComeOnTheKinectClock) {
   TestBench bench(LoadWorldConfig(kRoom), {});
   SimBackend robot(&bench);
   const BasePose2d start = robot.base_pose();
@@ -241,14 +243,6 @@ TEST(SimBackendTest, HonoursTheBackendContract) {
   EXPECT_TRUE(capture.frame.X_WC.isApprox(
       bench.robot().X_WRgb(robot.base_pose().ToTransform(), 0.2, -0.3), 1e-12));
   EXPECT_THROW(SimBackend(&bench, BasePose2d{1.1, 1.8, 0.0}), InputError);
-}
-
-// A command outside the joint limits is the caller's bug: the interface aborts before the
-// backend sees it.
-TEST(SimBackendDeathTest, AnAngleOutsideTheLimitsAborts) {
-  TestBench bench(LoadWorldConfig(kRoom), {});
-  SimBackend robot(&bench);
-  EXPECT_DEATH(robot.SetPanTilt(0.0, -1.5), "outside the head's limits");
 }
 
 }  // namespace
