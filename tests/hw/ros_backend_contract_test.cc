@@ -1,5 +1,5 @@
 // The backend contract (tests/core/robot_backend_contract.h) on the ROS backend against a real
-// master and the test robot node.
+// master and the test robot node, and the ROS backend's own fault of a head that stops short.
 // Built twice: as ros_backend_contract_test with the camera on the ROS topics, and as
 // freenect_backend_contract_test (COGREC_CONTRACT_FREENECT) with the camera through libfreenect,
 // run with Debian's fakenect library replaying a dump that `cogrec record` wrote.
@@ -109,6 +109,33 @@ INSTANTIATE_TEST_SUITE_P(Ros, RobotBackendContract,
                          ::testing::Values(BackendFactory{"ros", MakeRosHarness, RosUnavailable,
                                                           /*camera_can_stop=*/true}),
                          ::testing::PrintToStringParamName());
+
+// A head that settles 0.1 rad short of every command: not reached after the timeout, with the
+// angles where it stopped.
+TEST(RosBackendHeadTest, AHeadThatStopsShortIsNotReachedAfterItsTimeout) {
+  if (const std::string why = RosUnavailable(); !why.empty()) GTEST_SKIP() << why;
+  RosHarness harness(hw::CameraSource::kRos, {"--head-stops-short", "0.1"});
+  RobotBackend& robot = harness.backend();
+  const double timeout_s = 1.0;
+  for (const auto& [pan, tilt] : {std::pair{0.6, -0.5}, std::pair{-0.4, 0.2}}) {
+    SCOPED_TRACE("pan " + std::to_string(pan) + ", tilt " + std::to_string(tilt));
+    const HeadResult before = robot.SetPanTilt(pan, tilt, timeout_s);
+    EXPECT_EQ(before.status, HeadResult::Status::kNotReached) << before.message;
+    EXPECT_GE(before.duration_s, timeout_s);
+    EXPECT_LT(before.duration_s, timeout_s + 1.0);
+    // The joints approach from where they were and stop 0.1 rad before the command.
+    EXPECT_NEAR(std::abs(before.pan_rad - pan), 0.1, 1e-6);
+    EXPECT_NEAR(std::abs(before.tilt_rad - tilt), 0.1, 1e-6);
+    char stopped[64];
+    std::snprintf(stopped, sizeof(stopped), "the head stopped at pan %.1f deg",
+                  before.pan_rad * 180.0 / M_PI);
+    EXPECT_EQ(before.message.rfind(stopped, 0), 0u) << before.message;
+    EXPECT_NE(before.message.find("within 1.0 s"), std::string::npos) << before.message;
+  }
+  // The frame after it is taken where the head stopped.
+  const CaptureResult capture = robot.Capture();
+  ASSERT_EQ(capture.status, CaptureResult::Status::kOk) << capture.message;
+}
 
 #else
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -47,8 +48,8 @@ class RosBackendTest : public ::testing::Test {
     robot_ = std::make_unique<testing::TestRobotNode>(dir_, extra);
   }
 
-  testing::RunResult RunCaseStudy() {
-    return testing::RunCogrec("run tests/hw/data/case_study_ros.yaml --quiet --out " +
+  testing::RunResult RunCaseStudy(const std::string& scenario = "case_study_ros.yaml") {
+    return testing::RunCogrec("run tests/hw/data/" + scenario + " --quiet --out " +
                               (dir_ / "report").string());
   }
 
@@ -128,6 +129,29 @@ TEST_F(RosBackendTest, AnAbortedGoalMakesTheSearchTakeTheNextPose) {
   EXPECT_GT(std::hypot(goals[0][0] - goals[1][0], goals[0][1] - goals[1][1]), 0.05);
   EXPECT_NEAR(second["x_m"].get<double>(), goals[1][0], 1e-3);
   EXPECT_NEAR(second["y_m"].get<double>(), goals[1][1], 1e-3);
+}
+
+// A head that settles 0.1 rad short of its commands: each look is taken where it stopped (the
+// search credits the view the frame's camera pose saw) and the report says where that was.
+TEST_F(RosBackendTest, AHeadThatStopsShortLooksFromWhereItStopped) {
+  StartRobot({"--head-stops-short", "0.1"});
+  const testing::RunResult run = RunCaseStudy("case_study_ros_head_1s.yaml");
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  const nlohmann::json result = Report();
+  ASSERT_GE(result["poses"].get<int>(), 2) << "the run goes on: " << result["message"];
+  int short_looks = 0;
+  for (const nlohmann::json& step : result["steps"]) {
+    const std::string head = step["head"];
+    if (head == "reached") continue;
+    ++short_looks;
+    // The step's angles are those the head reported, not the command.
+    char stopped[96];
+    std::snprintf(stopped, sizeof(stopped), "the head stopped at pan %.1f deg, tilt %.1f deg for",
+                  step["pan_deg"].get<double>(), step["tilt_deg"].get<double>());
+    EXPECT_EQ(head.rfind(stopped, 0), 0u) << head;
+    EXPECT_NE(head.find("within 1.0 s"), std::string::npos) << head;
+  }
+  EXPECT_GE(short_looks, 1);
 }
 
 TEST_F(RosBackendTest, WithoutTransformsTheRunStopsWithAClearError) {
