@@ -19,9 +19,6 @@ function(cogrec_add_test)
   target_compile_definitions(${ARG_NAME} PRIVATE COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  COGREC_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   set(properties ENVIRONMENT "COGREC_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  if(ARG_LABELS)
-    list(APPEND properties LABELS "${ARG_LABELS}")
-  endif()
   list(APPEND properties ${ARG_PROPERTIES})
   # Test names start with the binary's name, so `ctest -R search_` picks a folder's tests.
   gtest_discover_tests(${ARG_NAME}
@@ -29,5 +26,16 @@ function(cogrec_add_test)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ${properties}
     DISCOVERY_TIMEOUT 60)
+  if(ARG_LABELS)
+    # The labels are set on the discovered tests by a script of their own that CTest reads after
+    # gtest_discover_tests' list: through its PROPERTIES every label after the first was read as
+    # a property name and lost.
+    set(labels_script "${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}_labels.cmake")
+    file(WRITE "${labels_script}"
+      "if(${ARG_NAME}_TESTS)\n"
+      "  set_tests_properties(\${${ARG_NAME}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+      "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_script}")
+  endif()
 endfunction()
 include(GoogleTest)
