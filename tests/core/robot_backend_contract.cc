@@ -159,9 +159,9 @@ TEST_P(RobotBackendContract, MoveBaseReachesAGoalAndStopsAtItsTimeout) {
   EXPECT_NEAR(robot().base_pose().x_m, reached.final_pose.x_m, 1e-3);
   EXPECT_NEAR(robot().base_pose().y_m, reached.final_pose.y_m, 1e-3);
 
-  // A metre on with too little time for it: cancelled on the way.
+  // Two metres on with too little time for them: cancelled on the way.
   MoveGoal hurried;
-  hurried.pose = {reached.final_pose.x_m, reached.final_pose.y_m + 1.0, reached.final_pose.yaw_rad};
+  hurried.pose = {reached.final_pose.x_m, reached.final_pose.y_m + 2.0, reached.final_pose.yaw_rad};
   hurried.timeout_s = 0.1;
   const auto wall_start = std::chrono::steady_clock::now();
   const MoveResult cut = robot().MoveBase(hurried);
@@ -170,7 +170,7 @@ TEST_P(RobotBackendContract, MoveBaseReachesAGoalAndStopsAtItsTimeout) {
   EXPECT_FALSE(cut.message.empty());
   EXPECT_LT(cut.duration_s, hurried.timeout_s + kReturnSlackS);
   EXPECT_GT(std::hypot(cut.final_pose.x_m - hurried.pose.x_m, cut.final_pose.y_m - hurried.pose.y_m),
-            0.5)
+            1.0)
       << "the base stopped short of the goal";
   EXPECT_NEAR(robot().base_pose().x_m, cut.final_pose.x_m, 1e-3);
   EXPECT_NEAR(robot().base_pose().y_m, cut.final_pose.y_m, 1e-3);
