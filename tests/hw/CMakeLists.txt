@@ -22,10 +22,29 @@ if(COGREC_HAVE_ROS)
   set_target_properties(test_robot_node PROPERTIES CXX_STANDARD 17
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_link_libraries(test_robot_node PRIVATE cogrec_test_robot_bench PkgConfig::ROS1)
+  # A master and the test robot node, started and stopped by pid (tests/hw/ros/ros_test_robot.h).
+  add_library(cogrec_test_ros_robot STATIC ros/ros_test_robot.cc)
+  target_include_directories(cogrec_test_ros_robot PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(cogrec_test_ros_robot PRIVATE
+    TEST_ROBOT_NODE="$<TARGET_FILE:test_robot_node>" COGREC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(cogrec_test_ros_robot test_robot_node)
   cogrec_add_test(NAME ros_backend_test SOURCES ros_backend_test.cc
-    LIBS nlohmann_json::nlohmann_json LABELS ros slow
+    LIBS cogrec_test_ros_robot nlohmann_json::nlohmann_json LABELS ros slow
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" RUN_SERIAL TRUE)
-  target_compile_definitions(ros_backend_test PRIVATE
-    TEST_ROBOT_NODE="$<TARGET_FILE:test_robot_node>")
-  add_dependencies(ros_backend_test cogrec object_models test_robot_node)
+  add_dependencies(ros_backend_test cogrec object_models)
+
+  # The backend contract (tests/core/robot_backend_contract.h) on the ROS backend, the camera on
+  # ROS topics; and with the camera through libfreenect, run with fakenect's library (what
+  # /usr/bin/fakenect sets) on a dump the test writes.
+  cogrec_add_test(NAME ros_backend_contract_test SOURCES ros_backend_contract_test.cc
+    LIBS cogrec_test_backend_contract cogrec_test_ros_robot cogrec_hw cogrec_sim
+         nlohmann_json::nlohmann_json
+    LABELS ros PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  cogrec_add_test(NAME freenect_backend_contract_test SOURCES ros_backend_contract_test.cc
+    LIBS cogrec_test_backend_contract cogrec_test_ros_robot cogrec_hw cogrec_sim
+         nlohmann_json::nlohmann_json
+    LABELS ros fakenect PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    LAUNCHER /usr/bin/env LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/fakenect/)
+  target_compile_definitions(freenect_backend_contract_test PRIVATE COGREC_CONTRACT_FREENECT)
+  add_dependencies(freenect_backend_contract_test cogrec object_models)
 endif()
