@@ -221,12 +221,15 @@ TEST(SimBackendTest, StopsAtFurnitureAndFramesComeOnTheKinectClock) {
   const BasePose2d start = robot.base_pose();
   EXPECT_DOUBLE_EQ(start.x_m, bench.world().robot.start_x_m);
   // Into the table: stops before it and says why.
-  const MoveResult blocked = robot.MoveBase({{1.1, 1.8, 0.0}});
+  MoveGoal goal;
+  goal.pose = {1.1, 1.8, 0.0};
+  const MoveResult blocked = robot.MoveBase(goal);
   EXPECT_EQ(blocked.status, MoveResult::Status::kAborted);
   EXPECT_NE(blocked.message.find("table"), std::string::npos) << blocked.message;
   EXPECT_FALSE(bench.physics().BaseCollides(robot.base_pose()));
   // A free move gets there.
-  const MoveResult free_move = robot.MoveBase({{0.5, 0.6, 1.0}});
+  goal.pose = {0.5, 0.6, 1.0};
+  const MoveResult free_move = robot.MoveBase(goal);
   EXPECT_EQ(free_move.status, MoveResult::Status::kSucceeded) << free_move.message;
   EXPECT_NEAR(robot.base_pose().x_m, 0.5, 1e-9);
   // The head reports the angles it reached; a capture carries the camera pose.
