@@ -51,6 +51,12 @@ double ClusterSquaredDistance(const ColourCluster& measured, const ColourCluster
   return d2;
 }
 
+// Lowe's test across objects needs a rival bank: with fewer than two, SIFT says nothing.
+bool TwoBanksOrMore(const ObjectModelSet& models) {
+  return std::count_if(models.objects.begin(), models.objects.end(),
+                       [](const ObjectModel& o) { return o.sift.bank.rows() > 0; }) >= 2;
+}
+
 cv::Mat AsCvMat(const SiftDescriptors& descriptors) {
   // cv::Mat does not write through a const pointer; the descriptors are only read.
   return cv::Mat(static_cast<int>(descriptors.rows()), 128, CV_32F,
@@ -245,8 +251,7 @@ std::vector<int> SiftVotes(const ObjectModelSet& models,
   const std::size_t n_objects = models.objects.size();
   const std::size_t n_measured = nearest.empty() ? 0 : nearest.front().size();
   std::vector<int> votes(n_measured, -1);
-  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
-  if (std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) return votes;
+  if (!TwoBanksOrMore(models)) return votes;
   for (std::size_t d = 0; d < n_measured; ++d) {
     std::size_t best = 0;
     float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
@@ -282,11 +287,7 @@ std::vector<int> SiftVoteCounts(std::span<const int> votes,
 std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured) {
   const std::size_t n_objects = models.objects.size();
   std::vector<double> result(n_objects, 0.5);
-  const auto has_bank = [](const ObjectModel& o) { return o.sift.bank.rows() > 0; };
-  if (measured.descriptors.rows() == 0 ||
-      std::count_if(models.objects.begin(), models.objects.end(), has_bank) < 2) {
-    return result;
-  }
+  if (measured.descriptors.rows() == 0 || !TwoBanksOrMore(models)) return result;
   std::vector<std::vector<float>> nearest;
   for (const ObjectModel& o : models.objects) {
     nearest.push_back(NearestInBank(measured.descriptors, o.sift.bank));

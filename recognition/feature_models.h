@@ -54,9 +54,9 @@ struct ColourModel {
 struct SiftModel {
   SiftDescriptors bank;
   // Lowe's ratio, applied when this object's bank holds a measured descriptor's nearest
-  // neighbour. Lowe's own 0.8: of 0.65 / 0.7 / 0.75 / 0.8 / 0.85, the views at posterior >= 0.9 of the tuning
-  // views (`cogrec evaluate`, seeds 3 and 4, docs/recognition.md) were 489 / 488 / 491 / 493 /
-  // 493 of 528, with the vote rates and the near range.
+  // neighbour. Lowe's own 0.8: of 0.65 / 0.7 / 0.75 / 0.8 / 0.85, the views at posterior >= 0.9
+  // of the tuning views (`cogrec evaluate`, seeds 3 and 4, docs/recognition.md) were 489 / 488 /
+  // 491 / 493 / 493 of 528, with the vote rates and the near range.
   double ratio = 0.8;
   // How this object's own descriptors vote (SiftVotes()): entry j is the chance that one of them
   // votes for object j of the set (set order), the last entry the chance that it votes for none.

@@ -94,13 +94,21 @@ TEST(ModelTraining, NoViewIsAnInputError) {
   EXPECT_THROW(FitObjectModel("ghost", {}), InputError);
 }
 
+// One model per object, fitted on its samples, in order.
+ObjectModelSet FitSet(const std::vector<std::string>& names,
+                      const std::vector<std::vector<CandidateFeatures>>& samples) {
+  ObjectModelSet set;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    set.objects.push_back(FitObjectModel(names[i], samples[i]));
+  }
+  return set;
+}
+
 TEST(ModelTraining, FittedModelsTellTheirObjectsApartThroughEquationOne) {
   const std::vector<std::vector<CandidateFeatures>> samples = {
       {Sample(0.20, 0.06, 0.1, 4, 1.0f), Sample(0.21, 0.06, 0.1, 4, 1.0f)},
       {Sample(0.08, 0.10, 4.0, 4, 9.0f), Sample(0.09, 0.10, 4.0, 4, 9.0f)}};
-  ObjectModelSet set;
-  set.objects.push_back(FitObjectModel("tall_red", samples[0]));
-  set.objects.push_back(FitObjectModel("short_blue", samples[1]));
+  ObjectModelSet set = FitSet({"tall_red", "short_blue"}, samples);
   const std::vector<std::vector<int>> poses = {{0, 1}, {0, 1}};
   FitSiftVoteRates(samples, poses, {}, &set);
   const FeatureLikelihoods likelihoods = Likelihoods(set, Sample(0.205, 0.06, 0.12, 4, 1.0f));
@@ -117,9 +125,7 @@ TEST(ModelTraining, VoteRatesLeaveEachViewsOwnPoseOut) {
   const std::vector<std::vector<CandidateFeatures>> samples = {
       {Sample(0.20, 0.06, 0.1, 4, 1.0f), Sample(0.20, 0.06, 0.1, 4, 1.0f)},
       {Sample(0.08, 0.10, 4.0, 4, 9.0f), Sample(0.08, 0.10, 4.0, 4, 9.0f)}};
-  ObjectModelSet set;
-  set.objects.push_back(FitObjectModel("a", samples[0]));
-  set.objects.push_back(FitObjectModel("b", samples[1]));
+  ObjectModelSet set = FitSet({"a", "b"}, samples);
   // Two poses: each view finds its twin in the other pose and votes for its own object.
   const std::vector<std::vector<int>> two_poses = {{0, 1}, {0, 1}};
   FitSiftVoteRates(samples, two_poses, {}, &set);
