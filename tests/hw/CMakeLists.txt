@@ -11,6 +11,17 @@ target_compile_definitions(freenect_replay_test PRIVATE
   FREENECT_REPLAY_PROBE="$<TARGET_FILE:freenect_replay_probe>")
 add_dependencies(freenect_replay_test cogrec object_models freenect_replay_probe)
 
+# A build without ROS 1, on every machine: the hw block reader, MakeHwBackend and the scenario
+# loader compiled from their sources without COGREC_HAVE_ROS (the libraries of this build may
+# have it), so that what a robot-less build says is tested where ROS is installed too.
+cogrec_add_test(NAME hw_without_ros_test
+  SOURCES hw_without_ros_test.cc ${PROJECT_SOURCE_DIR}/hw/hw_params.cc
+          ${PROJECT_SOURCE_DIR}/hw/hw_backend.cc ${PROJECT_SOURCE_DIR}/errand/scenario.cc
+  LIBS cogrec_errand_loop cogrec_sim cogrec_search cogrec_recognition cogrec_core cogrec_yaml)
+target_compile_definitions(hw_without_ros_test PRIVATE
+  COGREC_DEFAULT_DETECTION_MODEL="${PROJECT_SOURCE_DIR}/search/detection_model.yaml"
+  COGREC_DEFAULT_OBJECT_MODELS="${CMAKE_BINARY_DIR}/models/object_models.json")
+
 # The ROS backend against a real rosmaster on loopback and a test robot node that renders the
 # bench's frames (label `ros`; only when the ROS backend is built).
 if(COGREC_HAVE_ROS)
