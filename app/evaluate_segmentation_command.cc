@@ -284,9 +284,9 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
                     "searched for *.pcd (such as ../shared/data/mOSD); repeatable");
   DeclareRenderedViewOptions(
       options.get(), &flags->views,
-      "Also render this many randomized cluttered tables on the bench (3 to 15 objects apart, "
-      "touching, one behind another, or cut by the image edge; one world a view) and score them "
-      "against the rendered labels");
+      "Also render this many randomized cluttered tables on the bench (3 to 15 objects, "
+      "arranged as --arrangements says; one world a view) and score them against the rendered "
+      "labels");
   options->Value("--min-iou", &flags->score.min_iou,
                  "An object is found when one segment covers it at this intersection over union")
       .ShowDefault()

@@ -118,6 +118,7 @@ struct Hull {
   Eigen::Vector3d com_O = Eigen::Vector3d::Zero();  // centre of mass in the model frame
   double radius_m = 0.0;    // largest horizontal distance of the hull from the model's z axis
   double bottom_z_m = 0.0;  // lowest point in the model frame (0 for a well-made mesh)
+  double top_z_m = 0.0;     // highest point in the model frame
 };
 
 std::vector<btVector3> HullVertices(const btConvexHullComputer& hull) {
@@ -207,8 +208,11 @@ Hull MakeHull(const Mesh& mesh, const std::string& where) {
   for (const btVector3& v : HullVertices(reduced)) {
     hull.radius_m = std::max(hull.radius_m, std::hypot(double(v.x()), double(v.y())));
   }
-  hull.bottom_z_m = vertices[0].z();
-  for (const btVector3& v : vertices) hull.bottom_z_m = std::min(hull.bottom_z_m, double(v.z()));
+  hull.bottom_z_m = hull.top_z_m = vertices[0].z();
+  for (const btVector3& v : vertices) {
+    hull.bottom_z_m = std::min(hull.bottom_z_m, double(v.z()));
+    hull.top_z_m = std::max(hull.top_z_m, double(v.z()));
+  }
 
   const btVector3 com = ToBt(hull.com_O);
   for (const btVector3& v : HullVertices(reduced)) hull.points.push_back(v - com);
@@ -255,6 +259,7 @@ struct PhysicsWorld::Impl {
     const Hull* hull = nullptr;
     std::unique_ptr<btRigidBody> body;
     int replacements = 0;
+    int support = -1;  // the object it is stacked on, or -1 when it stands on its table
   };
 
   Impl(const WorldConfig& world, double robot_radius_m, double robot_height_m);
@@ -272,10 +277,17 @@ struct PhysicsWorld::Impl {
   void AddFurniture();
   void AddObjects(const Catalogue& catalogue, const std::map<std::string, Mesh>& meshes);
   btTransform SpawnTransform(const Object& object, double x, double y, double yaw) const;
+  // A stacked object's spawn pose: its offset and yaw on its support's present pose, dropped
+  // onto the support's top.
+  btTransform StackedSpawnTransform(const Object& object) const;
+  // Why a stacked object is not standing on its support after settling, or "".
+  std::string OffSupport(const Object& object) const;
   // The first of `placed` that object i comes closer to than `gap_m`, or -1.
   int Blocking(std::size_t i, const std::vector<std::size_t>& placed, double gap_m);
   // Draws (or takes the fixed) spawn pose of object i, clear of `placed`.
   void Spawn(std::size_t i, const std::vector<std::size_t>& placed);
+  // Spawns object i again, clear of all the others.
+  void Respawn(std::size_t i);
   int Settle();
   // Returns the objects to re-place, each with why; throws for fixed objects.
   std::vector<std::pair<std::size_t, std::string>> FindMisplaced(double* max_penetration_m);
@@ -386,7 +398,15 @@ void PhysicsWorld::Impl::AddObjects(const Catalogue& catalogue,
       throw InputError(where + ": unknown table '" + config.placement.table + "'");
     }
     const ObjectPlacement& placement = config.placement;
-    if (placement.fixed_xy_m) {
+    if (placement.Stacked()) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (world.objects[j].name == placement.on_object) object.support = static_cast<int>(j);
+      }
+      if (object.support < 0) {
+        throw InputError(where + ": on: no object '" + placement.on_object +
+                         "' before it to stand on");
+      }
+    } else if (placement.fixed_xy_m) {
       const auto& xy = *placement.fixed_xy_m;
       if (!OnTableTop(*object.table, xy[0], xy[1])) {
         throw InputError(where + ": fixed position " + FormatXy(xy[0], xy[1]) +
@@ -441,11 +461,18 @@ void PhysicsWorld::Impl::AddObjects(const Catalogue& catalogue,
     objects.push_back(std::move(object));
   }
 
-  // Fixed objects first so that random ones keep clear of them; each group in world-file order.
+  // Fixed objects first so that random ones keep clear of them, then the stacked ones on their
+  // supports; each group in world-file order.
+  enum class Kind { kFixed, kRegion, kStacked };
+  auto kind = [](const Object& object) {
+    const ObjectPlacement& placement = object.config->placement;
+    return placement.Stacked() ? Kind::kStacked
+                               : placement.fixed_xy_m ? Kind::kFixed : Kind::kRegion;
+  };
   std::vector<std::size_t> placed;
-  for (const bool fixed : {true, false}) {
+  for (const Kind group : {Kind::kFixed, Kind::kRegion, Kind::kStacked}) {
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      if (objects[i].config->placement.fixed_xy_m.has_value() != fixed) continue;
+      if (kind(objects[i]) != group) continue;
       Spawn(i, placed);
       placed.push_back(i);
     }
@@ -459,6 +486,33 @@ btTransform PhysicsWorld::Impl::SpawnTransform(const Object& object, double x, d
   btTransform X_WCom = PlanarTransform(x, y, z, yaw);
   X_WCom.setOrigin(X_WCom * ToBt(object.hull->com_O));
   return X_WCom;
+}
+
+btTransform PhysicsWorld::Impl::StackedSpawnTransform(const Object& object) const {
+  const Object& support = objects[object.support];
+  const RigidTransform X_WS = X_WO(support);
+  const ObjectPlacement& placement = object.config->placement;
+  const Eigen::Vector3d p_W =
+      X_WS * Eigen::Vector3d(placement.on_offset_m[0], placement.on_offset_m[1], 0.0);
+  const Eigen::Vector3d x_axis = X_WS.linear().col(0);
+  const double yaw = std::atan2(x_axis.y(), x_axis.x()) + placement.on_yaw_rad;
+  const double z = X_WS.translation().z() + support.hull->top_z_m + kDropHeightM -
+                   object.hull->bottom_z_m;
+  btTransform X_WCom = PlanarTransform(p_W.x(), p_W.y(), z, yaw);
+  X_WCom.setOrigin(X_WCom * ToBt(object.hull->com_O));
+  return X_WCom;
+}
+
+std::string PhysicsWorld::Impl::OffSupport(const Object& object) const {
+  const Object& support = objects[object.support];
+  const RigidTransform X_WO_i = X_WO(object);
+  const double base_z = X_WO_i.translation().z() + object.hull->bottom_z_m;
+  const double top_z = X_WO(support).translation().z() + support.hull->top_z_m;
+  if (X_WO_i.linear()(2, 2) < std::cos(kMaxStandingTiltRad) ||
+      std::abs(base_z - top_z) > kRestHeightToleranceM) {
+    return "does not stay on object '" + support.config->name + "' (slid off or toppled)";
+  }
+  return "";
 }
 
 int PhysicsWorld::Impl::Blocking(std::size_t i, const std::vector<std::size_t>& placed,
@@ -488,12 +542,15 @@ void PhysicsWorld::Impl::Spawn(std::size_t i, const std::vector<std::size_t>& pl
     object.body->setAngularVelocity(btVector3(0, 0, 0));
     object.body->clearForces();
   };
-  if (placement.fixed_xy_m) {
-    put(SpawnTransform(object, (*placement.fixed_xy_m)[0], (*placement.fixed_xy_m)[1],
-                       placement.fixed_yaw_rad));
+  if (placement.Stacked() || placement.fixed_xy_m) {
+    put(placement.Stacked() ? StackedSpawnTransform(object)
+                            : SpawnTransform(object, (*placement.fixed_xy_m)[0],
+                                             (*placement.fixed_xy_m)[1], placement.fixed_yaw_rad));
     if (const int other = Blocking(i, placed, 0.0); other >= 0) {
-      throw InputError(Describe(i) + " (fixed placement) overlaps object '" +
-                       objects[other].config->name + "' at its spot; move one of them");
+      throw InputError(Describe(i) + (placement.Stacked() ? " (on '" + placement.on_object + "')"
+                                                          : std::string(" (fixed placement)")) +
+                       " overlaps object '" + objects[other].config->name +
+                       "' at its spot; move one of them");
     }
     return;
   }
@@ -510,6 +567,16 @@ void PhysicsWorld::Impl::Spawn(std::size_t i, const std::vector<std::size_t>& pl
   throw InputError(Describe(i) + ": no free spot in its region on table '" + object.table->name +
                    "' after " + std::to_string(kSpawnTries) +
                    " tries; enlarge the region or move its neighbours");
+}
+
+void PhysicsWorld::Impl::Respawn(std::size_t i) {
+  std::vector<std::size_t> others;
+  for (std::size_t j = 0; j < objects.size(); ++j) {
+    if (j != i) others.push_back(j);
+  }
+  dynamics.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+      objects[i].body->getBroadphaseHandle(), &dispatcher);
+  Spawn(i, others);
 }
 
 int PhysicsWorld::Impl::Settle() {
@@ -552,7 +619,9 @@ std::vector<std::pair<std::size_t, std::string>> PhysicsWorld::Impl::FindMisplac
     const Eigen::Vector3d p = X_WO_i.translation();
     const double base_z = p.z() + object.hull->bottom_z_m;
     const double top_z = object.table->size_m[2];
-    if (base_z < top_z - kFellBelowM || !OnTableTop(*object.table, p.x(), p.y())) {
+    if (object.support >= 0) {
+      why[i] = OffSupport(object);
+    } else if (base_z < top_z - kFellBelowM || !OnTableTop(*object.table, p.x(), p.y())) {
       why[i] = "fell off table '" + object.table->name + "'";
     } else if (X_WO_i.linear()(2, 2) < std::cos(kMaxStandingTiltRad) ||
                base_z > top_z + kRestHeightToleranceM) {
@@ -593,6 +662,10 @@ std::vector<std::pair<std::size_t, std::string>> PhysicsWorld::Impl::FindMisplac
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (why[i].empty()) continue;
     const Object& object = objects[i];
+    if (object.config->placement.Stacked()) {
+      throw InputError(Describe(i) + " (on '" + object.config->placement.on_object + "') " +
+                       why[i] + " after settling; move it or stack it on a flat top");
+    }
     if (object.config->placement.fixed_xy_m) {
       throw InputError(Describe(i) + " (fixed placement) " + why[i] + " after settling; move it");
     }
@@ -631,7 +704,7 @@ PhysicsWorld::PhysicsWorld(const WorldConfig& world, const Catalogue& catalogue,
     report_.steps += impl_->Settle();
     const auto misplaced = impl_->FindMisplaced(&report_.max_penetration_m);
     if (misplaced.empty()) break;
-    std::vector<std::size_t> others;
+    std::vector<bool> moved(impl_->objects.size(), false);
     for (const auto& [i, why] : misplaced) {
       Impl::Object& object = impl_->objects[i];
       if (++object.replacements > kMaxReplacements) {
@@ -639,14 +712,16 @@ PhysicsWorld::PhysicsWorld(const WorldConfig& world, const Catalogue& catalogue,
                          std::to_string(kMaxReplacements) +
                          " re-placements; enlarge its region or clear it");
       }
-      others.clear();
-      for (std::size_t j = 0; j < impl_->objects.size(); ++j) {
-        if (j != i) others.push_back(j);
-      }
-      impl_->dynamics.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
-          object.body->getBroadphaseHandle(), &impl_->dispatcher);
-      impl_->Spawn(i, others);
+      impl_->Respawn(i);
+      moved[i] = true;
       ++report_.replacements;
+    }
+    // What stood on a re-placed object goes with it (supports come first in the world).
+    for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
+      const int support = impl_->objects[i].support;
+      if (support < 0 || !moved[support]) continue;
+      impl_->Respawn(i);
+      moved[i] = true;
     }
   }
 

@@ -114,9 +114,33 @@ TableConfig ReadTable(const YamlReader& reader, const RoomConfig& room) {
   return table;
 }
 
+// `on: OTHER`: dropped on an object named earlier, at `offset_m` from its base centre in its
+// frame, turned by `yaw_deg` from it. Whether it stays there is the physics' to say.
+void ReadStacked(const YamlReader& reader, const std::vector<ObjectConfig>& earlier,
+                 ObjectPlacement* placement) {
+  for (const char* key : {"table", "xy_m", "region"}) {
+    if (reader.Has(key)) {
+      reader.Fail(key, "does not go with on: a stacked object stands where its support does");
+    }
+  }
+  placement->on_object = reader.String("on");
+  std::string names;
+  for (const ObjectConfig& other : earlier) {
+    if (other.name == placement->on_object) placement->table = other.placement.table;
+    names += (names.empty() ? "" : ", ") + other.name;
+  }
+  if (placement->table.empty()) {
+    reader.Fail("on", "no object '" + placement->on_object + "' before this one (the support " +
+                          "must come earlier in objects; earlier: " +
+                          (names.empty() ? "none" : names) + ")");
+  }
+  placement->on_offset_m = ToArray<2>(reader.Numbers("offset_m", 2, std::vector<double>{0, 0}));
+  placement->on_yaw_rad = reader.Number("yaw_deg", 0.0) * kRadPerDeg;
+}
+
 ObjectConfig ReadObject(const YamlReader& reader, const std::vector<TableConfig>& tables,
-                        const Catalogue& catalogue) {
-  AllowOnly(reader, {"model", "name", "table", "xy_m", "yaw_deg", "region"});
+                        const std::vector<ObjectConfig>& earlier, const Catalogue& catalogue) {
+  AllowOnly(reader, {"model", "name", "table", "xy_m", "yaw_deg", "region", "on", "offset_m"});
   ObjectConfig object;
   object.model = reader.String("model");
   catalogue.Get(object.model, reader.Where("model"));
@@ -124,6 +148,11 @@ ObjectConfig ReadObject(const YamlReader& reader, const std::vector<TableConfig>
   if (object.name.empty()) reader.Fail("name", "must be a non-empty name");
 
   ObjectPlacement& placement = object.placement;
+  if (reader.Has("on")) {
+    ReadStacked(reader, earlier, &placement);
+    return object;
+  }
+  if (reader.Has("offset_m")) reader.Fail("offset_m", "applies only with on (a stacked object)");
   placement.table = reader.String("table");
   const TableConfig* table = nullptr;
   std::string table_names;
@@ -248,7 +277,7 @@ WorldConfig LoadWorldConfig(const std::string& path) {
 
   std::map<std::string, std::string> object_where;
   for (const YamlReader& reader : root.MapList("objects")) {
-    ObjectConfig object = ReadObject(reader, world.tables, catalogue);
+    ObjectConfig object = ReadObject(reader, world.tables, world.objects, catalogue);
     const auto [it, added] = object_where.emplace(object.name, reader.key_path());
     if (!added) {
       reader.Fail("name", "'" + object.name + "' is already used by " + it->second +

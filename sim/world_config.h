@@ -34,15 +34,23 @@ struct TableConfig {
 // x and y along its sides [m].
 std::array<double, 2> InTableFrame(const TableConfig& table, double x_W, double y_W);
 
-// Where an object starts: a fixed (x, y, yaw) on a table, or a random spot in a region of it.
+// Where an object starts: a fixed (x, y, yaw) on a table, a random spot in a region of it, or
+// on top of another object.
 struct ObjectPlacement {
-  std::string table;  // name of the table the object stands on
+  std::string table;  // name of the table the object (or the stack it is part of) stands on
   // Fixed: position of the object's base centre in W and its yaw.
   std::optional<std::array<double, 2>> fixed_xy_m;
   double fixed_yaw_rad = 0.0;
   // Region: axis-aligned rectangle in the table's frame (centre offset and size) [m].
   std::array<double, 2> region_center_m{0.0, 0.0};
   std::array<double, 2> region_size_m{0.0, 0.0};
+  // Stacked: the object this one is dropped on (named earlier in the world), the offset of its
+  // base centre from that object's in the support's own frame [m], and its yaw relative to the
+  // support's. Empty `on_object`: the object stands on the table.
+  std::string on_object;
+  std::array<double, 2> on_offset_m{0.0, 0.0};
+  double on_yaw_rad = 0.0;
+  bool Stacked() const { return !on_object.empty(); }
 };
 
 struct ObjectConfig {

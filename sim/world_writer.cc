@@ -57,6 +57,13 @@ void Object(YAML::Emitter& out, const ObjectConfig& object) {
   out << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << object.name;
   out << YAML::Key << "model" << YAML::Value << object.model;
+  if (p.Stacked()) {
+    out << YAML::Key << "on" << YAML::Value << p.on_object;
+    Numbers(out, "offset_m", p.on_offset_m);
+    out << YAML::Key << "yaw_deg" << YAML::Value << Num(p.on_yaw_rad * kDegPerRad);
+    out << YAML::EndMap;
+    return;
+  }
   out << YAML::Key << "table" << YAML::Value << p.table;
   if (p.fixed_xy_m) {
     Numbers(out, "xy_m", *p.fixed_xy_m);

@@ -181,10 +181,10 @@ WorldDistribution ReadWorldDistribution(const YamlReader& reader,
       } else if (name == "touching") {
         d.clutter_placements.push_back(ClutterPlacement::kTouching);
       } else if (name == "stacked") {
-        clutter.Fail("placement", "'stacked' is not supported yet: the world format has no "
-                                  "placement on another object (use apart, touching)");
+        d.clutter_placements.push_back(ClutterPlacement::kStacked);
       } else {
-        clutter.Fail("placement", "unknown placement '" + name + "' (valid: apart, touching)");
+        clutter.Fail("placement",
+                     "unknown placement '" + name + "' (valid: apart, touching, stacked)");
       }
     }
   }
@@ -236,7 +236,7 @@ WorldGenerator::WorldGenerator(WorldDistribution distribution, std::string targe
   if (cached == cache.end()) {
     std::vector<ModelFootprint> measured;
     for (const auto& f : training::CatalogueFootprints(base_.catalogue_path)) {
-      measured.push_back({f.model, f.half_x_m, f.half_y_m});
+      measured.push_back({f.model, f.half_x_m, f.half_y_m, f.top_half_x_m, f.top_half_y_m});
     }
     cached = cache.emplace(base_.catalogue_path, std::move(measured)).first;
   }
@@ -269,8 +269,11 @@ namespace {
 struct TableTop {
   const sim::TableConfig* table;
   std::vector<Rect> rects;
-  // Index of the last object that stands alone and may get a touching partner, or -1.
+  // Index of the last object that stands alone and may get a touching or stacked partner, or
+  // -1; and that object's index in the world and its footprint.
   int unpaired = -1;
+  int unpaired_object = -1;
+  const WorldGenerator::Footprint* unpaired_footprint = nullptr;
 
   // Adds `r` when it stands inside the table and `gap` from every object (`partner_gap` from
   // `partner`).
@@ -440,8 +443,33 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
     int placed_here = 0;
     for (int tries = 0; tries < kPlacementTriesPerObject * wanted && placed_here < wanted; ++tries) {
       const Footprint& f = draw.Pick(clutter_);
-      const bool touching = draw.Pick(d.clutter_placements) == ClutterPlacement::kTouching &&
-                            t.unpaired >= 0;
+      const ClutterPlacement how = draw.Pick(d.clutter_placements);
+      const bool touching = how == ClutterPlacement::kTouching && t.unpaired >= 0;
+      if (how == ClutterPlacement::kStacked && t.unpaired >= 0 &&
+          training::TopHoldsAnything(t.unpaired_footprint->top_half_x_m,
+                                     t.unpaired_footprint->top_half_y_m)) {
+        // On the partner's top; it takes no room of the table's (the physics checks that it
+        // stays and touches nothing else).
+        const Footprint& support = *t.unpaired_footprint;
+        if (!training::TopHolds(support.top_half_x_m, support.top_half_y_m,
+                                std::hypot(f.half_x_m, f.half_y_m))) {
+          continue;
+        }
+        sim::ObjectConfig object;
+        object.name = f.model + "_" + std::to_string(w.objects.size() + 1);
+        object.model = f.model;
+        object.placement.table = t.table->name;
+        object.placement.on_object = w.objects[t.unpaired_object].name;
+        object.placement.on_offset_m = {
+            draw.Uniform(-1, 1) * training::kStackReach * support.top_half_x_m,
+            draw.Uniform(-1, 1) * training::kStackReach * support.top_half_y_m};
+        object.placement.on_yaw_rad = draw.Uniform(-kPi, kPi);
+        w.objects.push_back(object);
+        t.unpaired = -1;
+        ++placed_here;
+        ++out.clutter;
+        continue;
+      }
       Rect r;
       if (touching) {
         // Side by side along the partner's x axis, turned alike.
@@ -456,6 +484,8 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
       const int index = static_cast<int>(t.rects.size());
       if (!t.TryAdd(r, kApartGapM, touching ? t.unpaired : -1, kTouchingGapM / 2)) continue;
       t.unpaired = touching ? -1 : index;
+      t.unpaired_object = static_cast<int>(w.objects.size());
+      t.unpaired_footprint = &f;
       w.objects.push_back(Placed(f.model + "_" + std::to_string(w.objects.size() + 1), f.model,
                                  *t.table, r));
       ++placed_here;

@@ -19,6 +19,7 @@ struct Range {
 enum class ClutterPlacement {
   kApart,     // every object at least 3 cm from its neighbours
   kTouching,  // objects in pairs, side by side 2 mm apart, turned alike
+  kStacked,   // objects in pairs, the second on the first's top where it holds one (else apart)
 };
 
 // Where occluders stand on the target's table.
@@ -76,6 +77,7 @@ struct GeneratedWorld {
 struct ModelFootprint {
   std::string model;
   double half_x_m = 0.0, half_y_m = 0.0;
+  double top_half_x_m = 0.0, top_half_y_m = 0.0;  // of its top (training::TopHolds)
 };
 
 // The footprints of every model of a catalogue, by the catalogue's path. Measuring them reads

@@ -26,6 +26,13 @@ constexpr double kEdgeMarginM = 0.02;
 constexpr double kMinTableClearanceM = 0.35, kMaxTableClearanceM = 0.9;
 constexpr double kWallClearanceM = 0.3;
 constexpr int kMaxRedraws = 20;
+// Draws of a pair's second for one first before that first is left alone.
+constexpr int kMaxPairTries = 20;
+// The stacking rule's numbers (TopHolds).
+constexpr double kMinTopHalfM = 0.025;
+constexpr double kMaxOverhang = 2.0;
+// The band below a mesh's highest point that counts as its top [m].
+constexpr double kTopBandM = 0.005;
 
 // An object standing at xy with yaw: its footprint's circle for the overlap test.
 struct Placed {
@@ -33,6 +40,8 @@ struct Placed {
   Eigen::Vector2d xy;
   double yaw_rad;
   int partner = -1;  // the object it touches on purpose, whose circle it may overlap
+  bool stacked = false;  // dropped on `partner`'s top, at `offset_m` in the partner's frame
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
 };
 
 bool Fits(const std::vector<Placed>& placed, const Placed& candidate,
@@ -80,8 +89,19 @@ const char* ToString(ClutterArrangement arrangement) {
     case ClutterArrangement::kTouching: return "touching";
     case ClutterArrangement::kOcclusion: return "occlusion";
     case ClutterArrangement::kImageEdge: return "image edge";
+    case ClutterArrangement::kStacked: return "stacked";
   }
   return "?";
+}
+
+std::optional<ClutterArrangement> ParseClutterArrangement(const std::string& text) {
+  for (const ClutterArrangement a :
+       {ClutterArrangement::kApart, ClutterArrangement::kTouching, ClutterArrangement::kOcclusion,
+        ClutterArrangement::kImageEdge, ClutterArrangement::kStacked}) {
+    if (text == ToString(a)) return a;
+  }
+  if (text == "image_edge") return ClutterArrangement::kImageEdge;
+  return std::nullopt;
 }
 
 bool ClutterViewParams::IsValid(std::string* error) const {
@@ -96,6 +116,15 @@ bool ClutterViewParams::IsValid(std::string* error) const {
   if (arrangements.empty()) return fail("arrangements: must name at least one");
   if (min_object_pixels < 1) return fail("min_object_pixels: must be at least 1");
   return true;
+}
+
+bool TopHoldsAnything(double top_half_x_m, double top_half_y_m) {
+  return std::min(top_half_x_m, top_half_y_m) >= kMinTopHalfM;
+}
+
+bool TopHolds(double top_half_x_m, double top_half_y_m, double radius_m) {
+  return TopHoldsAnything(top_half_x_m, top_half_y_m) &&
+         radius_m <= kMaxOverhang * std::min(top_half_x_m, top_half_y_m);
 }
 
 double ClutterGenerator::Footprint::Radius() const { return std::hypot(half_x_m, half_y_m); }
@@ -113,7 +142,13 @@ std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& 
   for (const auto& [name, entry] : sim::LoadCatalogue(catalogue_path).entries) {
     const sim::Mesh mesh = sim::LoadMesh(entry.mesh_path);
     const Eigen::Vector3f lo = mesh.BoundsMin(), hi = mesh.BoundsMax();
-    footprints.push_back({name, 0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y())});
+    ClutterGenerator::Footprint footprint{name, 0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y())};
+    for (const Eigen::Vector3f& p : mesh.positions) {
+      if (p.z() < hi.z() - kTopBandM) continue;
+      footprint.top_half_x_m = std::max(footprint.top_half_x_m, std::abs(double(p.x())));
+      footprint.top_half_y_m = std::max(footprint.top_half_y_m, std::abs(double(p.y())));
+    }
+    footprints.push_back(footprint);
   }
   return footprints;
 }
@@ -142,12 +177,16 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
   scene.world.objects.clear();
   std::vector<Placed> placed;
   const Eigen::Vector2d camera_xy(scene.base.x_m, scene.base.y_m);
+  // The last object placed alone, which the next one pairs with (touching, behind or on it);
+  // -1 when the next one stands alone. A first no second fits with after kMaxPairTries stays
+  // alone (one at the table's far edge has no room behind it).
+  int open_first = -1, pair_tries = 0;
   for (int attempt = 0; attempt < 40 * wanted && static_cast<int>(placed.size()) < wanted;
        ++attempt) {
     const Footprint& footprint = footprints_[rng() % footprints_.size()];
     Placed candidate{&footprint, Eigen::Vector2d::Zero(), uniform(-kPi, kPi)};
-    const bool second_of_pair = placed.size() % 2 == 1;
-    const Placed* first = second_of_pair ? &placed.back() : nullptr;
+    if (open_first >= 0 && ++pair_tries > kMaxPairTries) open_first = -1;
+    const Placed* first = open_first >= 0 ? &placed[open_first] : nullptr;
     if (first != nullptr && scene.arrangement == ClutterArrangement::kTouching) {
       // Side by side along the first's x axis, turned alike.
       candidate.yaw_rad = first->yaw_rad;
@@ -164,6 +203,21 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
       candidate.xy = first->xy + behind * ray +
                      uniform(-0.5, 0.5) * first->footprint->Radius() * across;
       candidate.partner = static_cast<int>(placed.size()) - 1;
+    } else if (first != nullptr && scene.arrangement == ClutterArrangement::kStacked &&
+               TopHoldsAnything(first->footprint->top_half_x_m, first->footprint->top_half_y_m)) {
+      // On the first's top, its centre within a quarter of the top's half extents of the
+      // first's, turned at random; the physics tells whether it stays (RenderClutterView draws
+      // again when it does not).
+      if (!TopHolds(first->footprint->top_half_x_m, first->footprint->top_half_y_m,
+                    footprint.Radius())) {
+        continue;
+      }
+      const double reach_x = kStackReach * first->footprint->top_half_x_m;
+      const double reach_y = kStackReach * first->footprint->top_half_y_m;
+      candidate.offset_m = Eigen::Vector2d(uniform(-reach_x, reach_x), uniform(-reach_y, reach_y));
+      candidate.xy = first->xy + Eigen::Rotation2Dd(first->yaw_rad) * candidate.offset_m;
+      candidate.partner = static_cast<int>(placed.size()) - 1;
+      candidate.stacked = true;
     } else {
       candidate.xy = Eigen::Vector2d(table.center_m[0] + uniform(-0.5, 0.5) * table.size_m[0],
                                      table.center_m[1] + uniform(-0.5, 0.5) * table.size_m[1]);
@@ -172,6 +226,10 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
       // Drawn again; a pair's second is drawn again for the same first.
       continue;
     }
+    // A second stands with its first; one placed alone (also a second whose first holds none
+    // on top) is the next one's first.
+    open_first = candidate.partner >= 0 ? -1 : static_cast<int>(placed.size());
+    pair_tries = 0;
     placed.push_back(candidate);
   }
   for (std::size_t k = 0; k < placed.size(); ++k) {
@@ -179,8 +237,15 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
     object.model = placed[k].footprint->model;
     object.name = object.model + "_" + std::to_string(k + 1);
     object.placement.table = table.name;
-    object.placement.fixed_xy_m = std::array<double, 2>{placed[k].xy.x(), placed[k].xy.y()};
-    object.placement.fixed_yaw_rad = placed[k].yaw_rad;
+    if (placed[k].stacked) {
+      const Placed& support = placed[placed[k].partner];
+      object.placement.on_object = scene.world.objects[placed[k].partner].name;
+      object.placement.on_offset_m = {placed[k].offset_m.x(), placed[k].offset_m.y()};
+      object.placement.on_yaw_rad = placed[k].yaw_rad - support.yaw_rad;
+    } else {
+      object.placement.fixed_xy_m = std::array<double, 2>{placed[k].xy.x(), placed[k].xy.y()};
+      object.placement.fixed_yaw_rad = placed[k].yaw_rad;
+    }
     scene.world.objects.push_back(object);
   }
   return scene;

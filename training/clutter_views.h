@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,13 @@ enum class ClutterArrangement {
   kTouching,   // objects stand in pairs, side by side 2 mm apart, turned alike
   kOcclusion,  // objects stand in pairs, one behind the other as the camera sees them
   kImageEdge,  // apart, with the camera turned so that the table runs off the image's side
+  // Objects in pairs, the second dropped on the first's top (sim::ObjectPlacement::on_object)
+  // where that top holds it, else apart.
+  kStacked,
 };
 const char* ToString(ClutterArrangement arrangement);
+// The arrangement ToString names ("image edge" also as "image_edge"); nullopt for another text.
+std::optional<ClutterArrangement> ParseClutterArrangement(const std::string& text);
 
 struct ClutterViewParams {
   int views = 40;
@@ -35,7 +41,7 @@ struct ClutterViewParams {
   // View k has arrangement arrangements[k % size].
   std::vector<ClutterArrangement> arrangements = {
       ClutterArrangement::kApart, ClutterArrangement::kTouching, ClutterArrangement::kOcclusion,
-      ClutterArrangement::kImageEdge};
+      ClutterArrangement::kImageEdge, ClutterArrangement::kStacked};
   // Objects with fewer visible pixels with depth than this are not asked for [px].
   int min_object_pixels = 300;
   sim::GlContextKind context = sim::GlContextKind::kOsmesa;
@@ -77,6 +83,9 @@ class ClutterGenerator {
   struct Footprint {
     std::string model;
     double half_x_m = 0.0, half_y_m = 0.0;  // half extents of the mesh's bounds in its frame
+    // Half extents of its top (the vertices within 5 mm of its highest point) about the model's
+    // z axis: what another object can stand on.
+    double top_half_x_m = 0.0, top_half_y_m = 0.0;
     double Radius() const;
   };
 
@@ -86,8 +95,18 @@ class ClutterGenerator {
   std::vector<Footprint> footprints_;
 };
 
-// The xy half extents of every catalogue model's mesh bounds, by model name. Throws InputError
-// when the catalogue or a mesh cannot be read.
+// What can be stacked on what, the rule of both clutter placers (this one and the study's world
+// generator): a top of half extents (top_half_x_m, top_half_y_m) holds an object at all when
+// both are at least 2.5 cm, and holds one whose footprint's circle has `radius_m` when that is
+// at most twice the smaller of them; a bottle's neck holds nothing, a can no cereal box.
+bool TopHoldsAnything(double top_half_x_m, double top_half_y_m);
+bool TopHolds(double top_half_x_m, double top_half_y_m, double radius_m);
+// How far from the support's centre a stacked object's centre is drawn, as a fraction of the
+// top's half extents.
+constexpr double kStackReach = 0.25;
+
+// The xy half extents of every catalogue model's mesh bounds and of its top, by model name.
+// Throws InputError when the catalogue or a mesh cannot be read.
 std::vector<ClutterGenerator::Footprint> CatalogueFootprints(const std::string& catalogue_path);
 
 // Sees each view once it is scored: its world, the frame rendered, the ground truth the score

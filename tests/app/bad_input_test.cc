@@ -219,11 +219,11 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
                                    "worlds: {base: " + source + "/worlds/homemate_room.yaml}\n") +
            " --out " + Out("st3"),
        "st3.yaml: targets.*twice"},
-      {"study stacked clutter",
+      {"study unknown clutter placement",
        "study " + File("st4.yaml", "targets: [yellow_cup]\nplanners: [proposed]\n"
                                    "worlds: {base: " + source + "/worlds/homemate_room.yaml,"
-                                   " clutter: {placement: [stacked]}}\n") + " --out " + Out("st4"),
-       "st4.yaml: worlds.clutter.placement.*stacked"},
+                                   " clutter: {placement: [piled]}}\n") + " --out " + Out("st4"),
+       "st4.yaml: worlds.clutter.placement: unknown placement 'piled'"},
       {"study unknown key",
        "study " + File("st5.yaml", "targets: [yellow_cup]\nplanners: [proposed]\nrepeats: 3\n"
                                    "worlds: {base: " + source + "/worlds/homemate_room.yaml}\n") +

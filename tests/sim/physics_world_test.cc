@@ -87,12 +87,18 @@ void AddModel(Bench* bench, const std::string& name, Mesh mesh, double mass_kg, 
   bench->meshes[name] = std::move(mesh);
 }
 
-void AddFixed(Bench* bench, const std::string& name, const std::string& model, double x, double y,
-              double yaw) {
+// An object of `model` on the table, its placement still to be given.
+ObjectConfig OnTable(const std::string& name, const std::string& model) {
   ObjectConfig object;
   object.name = name;
   object.model = model;
   object.placement.table = "table";
+  return object;
+}
+
+void AddFixed(Bench* bench, const std::string& name, const std::string& model, double x, double y,
+              double yaw) {
+  ObjectConfig object = OnTable(name, model);
   object.placement.fixed_xy_m = std::array<double, 2>{x, y};
   object.placement.fixed_yaw_rad = yaw;
   bench->world.objects.push_back(object);
@@ -100,12 +106,18 @@ void AddFixed(Bench* bench, const std::string& name, const std::string& model, d
 
 void AddInRegion(Bench* bench, const std::string& name, const std::string& model,
                  std::array<double, 2> center_m, std::array<double, 2> size_m) {
-  ObjectConfig object;
-  object.name = name;
-  object.model = model;
-  object.placement.table = "table";
+  ObjectConfig object = OnTable(name, model);
   object.placement.region_center_m = center_m;
   object.placement.region_size_m = size_m;
+  bench->world.objects.push_back(object);
+}
+
+void AddStacked(Bench* bench, const std::string& name, const std::string& model,
+                const std::string& on, std::array<double, 2> offset_m, double yaw) {
+  ObjectConfig object = OnTable(name, model);
+  object.placement.on_object = on;
+  object.placement.on_offset_m = offset_m;
+  object.placement.on_yaw_rad = yaw;
   bench->world.objects.push_back(object);
 }
 
@@ -278,6 +290,54 @@ TEST(PhysicsWorldTest, FixedObjectThatFallsOffIsAnInputError) {
   ExpectThrowsWith([&] { Build(bench); },
                    "test_world.yaml: objects[2] 'lopsided' (fixed placement) fell off table "
                    "'table' after settling");
+}
+
+// A box dropped on a box lies on its top, where its offset and yaw put it, turned with the
+// support; a can on a region-placed block follows the block wherever it is drawn.
+TEST(PhysicsWorldTest, StackedObjectsSettleOnTheirSupportsTop) {
+  for (unsigned seed : {3u, 8u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Bench bench = MakeBench(seed);
+    bench.world.objects.resize(2);  // the cup and cereal_a, fixed
+    AddFixed(&bench, "block_low", "block", 1.25, 1.95, 0.3);
+    AddStacked(&bench, "block_top", "block", "block_low", {0.01, -0.005}, 0.2);
+    AddInRegion(&bench, "block_free", "block", {-0.15, -0.15}, {0.2, 0.2});
+    AddStacked(&bench, "can_on_block", "can", "block_free", {0.0, 0.0}, 0.0);
+    const auto physics = Build(bench);
+    const std::vector<SettledObject>& objects = physics->objects();
+    const double top_z = bench.world.tables[0].size_m[2];
+    for (const auto& [upper, lower] : {std::pair{3, 2}, std::pair{5, 4}}) {
+      SCOPED_TRACE(objects[upper].name);
+      const RigidTransform& X_WL = objects[lower].X_WO;
+      EXPECT_NEAR(X_WL.translation().z(), top_z, 0.001);
+      // The block is 5 cm high: the upper object's base lies on its top.
+      EXPECT_NEAR(objects[upper].X_WO.translation().z(), top_z + 0.05, 0.002);
+      EXPECT_GT(objects[upper].X_WO.linear()(2, 2), std::cos(5.0 * kPi / 180.0));
+    }
+    const Eigen::Vector3d offset_L =
+        objects[2].X_WO.inverse() * objects[3].X_WO.translation();
+    EXPECT_NEAR(offset_L.x(), 0.01, 0.003);
+    EXPECT_NEAR(offset_L.y(), -0.005, 0.003);
+    const Eigen::Vector3d x_axis = objects[3].X_WO.linear().col(0);
+    EXPECT_NEAR(std::atan2(x_axis.y(), x_axis.x()), 0.5, 0.02);
+    EXPECT_NEAR((objects[5].X_WO.translation() - objects[4].X_WO.translation()).head<2>().norm(),
+                0.0, 0.003);
+  }
+}
+
+TEST(PhysicsWorldTest, StackedObjectThatSlidesOffIsAnInputError) {
+  Bench bench = MakeBench(7);
+  bench.world.objects.resize(2);
+  AddFixed(&bench, "block_low", "block", 1.25, 1.95, 0.0);
+  // The cereal box's centre of mass 6 cm beyond the block's 4 cm half-length: it tips off.
+  AddStacked(&bench, "cereal_top", "cereal", "block_low", {0.1, 0.0}, 0.0);
+  ExpectThrowsWith([&] { Build(bench); },
+                   "test_world.yaml: objects[3] 'cereal_top' (on 'block_low') does not stay on "
+                   "object 'block_low' (slid off or toppled) after settling");
+  bench.world.objects.back().placement.on_object = "no_such_object";
+  ExpectThrowsWith([&] { Build(bench); },
+                   "test_world.yaml: objects[3] 'cereal_top': on: no object 'no_such_object' "
+                   "before it to stand on");
 }
 
 TEST(PhysicsWorldTest, MoveIntoTheTableStopsOutsideItsInflatedFootprint) {

@@ -1,4 +1,5 @@
 #include "sim/world_config.h"
+#include "sim/world_writer.h"
 
 #include <unistd.h>
 
@@ -180,8 +181,8 @@ TEST_F(WorldConfigTest, UnknownNestedKeysNameTheirPath) {
 
 TEST_F(WorldConfigTest, MisspeltRequiredKeyIsReportedAsUnknown) {
   EXPECT_EQ(ErrorOf(Changed("  - model: yellow_cup", "  - modle: yellow_cup")),
-            World() + ": objects[0].modle: unknown key (valid keys here: model, name, region, "
-                      "table, xy_m, yaw_deg)");
+            World() + ": objects[0].modle: unknown key (valid keys here: model, name, offset_m, on, "
+                      "region, table, xy_m, yaw_deg)");
 }
 
 TEST_F(WorldConfigTest, WrongTypes) {
@@ -281,6 +282,39 @@ TEST_F(WorldConfigTest, ExactlyOneOfFixedSpotOrRegion) {
                       "spot), got neither");
   EXPECT_EQ(ErrorOf(Changed("    region:", "    yaw_deg: 10\n    region:")),
             World() + ": objects[1].yaw_deg: applies only with xy_m, not with region");
+}
+
+// `on:` stacks an object on one named before it; its table is its support's.
+TEST_F(WorldConfigTest, StackedObjectsNameTheirSupport) {
+  const std::string stacked =
+      "  - {model: cereal_box_a, name: box_on_can, on: can_left, offset_m: [0.01, -0.02], "
+      "yaw_deg: 30}\n";
+  const WorldConfig world = LoadWorldConfig(WriteWorld(Changed("ambient:", stacked + "ambient:")));
+  ASSERT_EQ(world.objects.size(), 3u);
+  const ObjectPlacement& placement = world.objects[2].placement;
+  EXPECT_TRUE(placement.Stacked());
+  EXPECT_EQ(placement.on_object, "can_left");
+  EXPECT_EQ(placement.table, "table");
+  EXPECT_EQ(placement.on_offset_m, (std::array<double, 2>{0.01, -0.02}));
+  EXPECT_NEAR(placement.on_yaw_rad, std::numbers::pi / 6, 1e-12);
+  EXPECT_FALSE(world.objects[0].placement.Stacked());
+  // Written back, it reads the same.
+  const std::string copy = (dir_ / "worlds/copy.yaml").string();
+  WriteWorldFile(world, copy);
+  const ObjectPlacement again = LoadWorldConfig(copy).objects[2].placement;
+  EXPECT_EQ(again.on_object, "can_left");
+  EXPECT_EQ(again.on_offset_m, placement.on_offset_m);
+  EXPECT_NEAR(again.on_yaw_rad, placement.on_yaw_rad, 1e-9);
+
+  EXPECT_EQ(ErrorOf(Changed("ambient:", "  - {model: cereal_box_a, on: shelf}\nambient:")),
+            World() + ": objects[2].on: no object 'shelf' before this one (the support must come "
+                      "earlier in objects; earlier: yellow_cup, can_left)");
+  EXPECT_EQ(ErrorOf(Changed("ambient:", "  - {model: cereal_box_a, on: can_left, table: table}\n"
+                                        "ambient:")),
+            World() + ": objects[2].table: does not go with on: a stacked object stands where "
+                      "its support does");
+  EXPECT_EQ(ErrorOf(Changed("    xy_m: [1.1, 1.8]\n", "    xy_m: [1.1, 1.8]\n    offset_m: [0, 0]\n")),
+            World() + ": objects[0].offset_m: applies only with on (a stacked object)");
 }
 
 TEST_F(WorldConfigTest, FixedSpotMustBeOnTheTableTop) {

@@ -1,6 +1,7 @@
 // The world generator of studies (issue 13): drawn worlds are valid world files, settle on the
 // bench, follow the distribution and are reproducible from their seed.
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 
@@ -118,6 +119,42 @@ TEST(WorldGenerator, WrittenWorldsLoadBackAndSettle) {
   EXPECT_EQ(settled, worlds);
 }
 
+// Stacked clutter: pairs whose second stands on the first's top, written as `on:` and settled
+// by the physics on that top (a world the physics rejects is drawn again, as a study does).
+TEST(WorldGenerator, StackedClutterStandsOnItsSupports) {
+  const WorldGenerator generator(
+      Distribution("clutter: {count: [6, 8], placement: [stacked]}\n"), "yellow_cup");
+  int stacked = 0, settled = 0;
+  for (std::uint32_t seed = 200; seed < 206; ++seed) {
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      const GeneratedWorld drawn = generator.Make(seed, attempt);
+      const fs::path file = fs::temp_directory_path() / "cogrec_stacked_world.yaml";
+      sim::WriteWorldFile(drawn.world, file.string());
+      const sim::WorldConfig loaded = sim::LoadWorldConfig(file.string());
+      std::unique_ptr<sim::TestBench> bench;
+      try {
+        bench = std::make_unique<sim::TestBench>(loaded, sim::TestBenchOptions{});
+      } catch (const InputError&) {
+        continue;
+      }
+      ++settled;
+      const double top_z = loaded.tables.front().size_m[2];
+      const auto& objects = bench->physics().objects();
+      for (std::size_t k = 0; k < loaded.objects.size(); ++k) {
+        if (!loaded.objects[k].placement.Stacked()) {
+          EXPECT_NEAR(objects[k].X_WO.translation().z(), top_z, 0.002) << objects[k].name;
+          continue;
+        }
+        ++stacked;
+        EXPECT_GT(objects[k].X_WO.translation().z(), top_z + 0.02) << objects[k].name;
+      }
+      break;
+    }
+  }
+  EXPECT_EQ(settled, 6);
+  EXPECT_GE(stacked, 6);
+}
+
 TEST(WorldGenerator, BadDistributionsNameTheKey) {
   EXPECT_THROW(
       {
@@ -129,7 +166,7 @@ TEST(WorldGenerator, BadDistributionsNameTheKey) {
         }
       },
       InputError);
-  EXPECT_THROW(Distribution("clutter: {placement: [stacked]}\n"), InputError);
+  EXPECT_THROW(Distribution("clutter: {placement: [piled]}\n"), InputError);
   EXPECT_THROW(Distribution("occluders: {where: behind_the_sofa}\n"), InputError);
   EXPECT_THROW(Distribution("light_scale: [0.9, 0.5]\n"), InputError);
   EXPECT_THROW(Distribution("colour: red\n"), InputError);

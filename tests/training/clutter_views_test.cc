@@ -40,6 +40,11 @@ TEST(ClutterGenerator, ObjectsStandOnTheTableAndTheRobotInTheRoom) {
     const sim::TableConfig& table = scene.world.tables.front();
     EXPECT_GE(scene.world.objects.size(), 2u) << "view " << k;
     for (const sim::ObjectConfig& object : scene.world.objects) {
+      if (object.placement.Stacked()) {
+        EXPECT_EQ(scene.arrangement, ClutterArrangement::kStacked);
+        continue;
+      }
+      ASSERT_TRUE(object.placement.fixed_xy_m.has_value()) << object.name;
       const auto& xy = *object.placement.fixed_xy_m;
       EXPECT_LT(std::abs(xy[0] - table.center_m[0]), table.size_m[0] / 2) << object.name;
       EXPECT_LT(std::abs(xy[1] - table.center_m[1]), table.size_m[1] / 2) << object.name;
@@ -56,15 +61,16 @@ TEST(ClutterGenerator, ObjectsStandOnTheTableAndTheRobotInTheRoom) {
   }
 }
 
-// Four views, one of each arrangement, rendered and scored: each shows objects, and the scores
+// Five views, one of each arrangement, rendered and scored: each shows objects, and the scores
 // add up.
 TEST(EvaluateClutterSegmentation, ScoresEveryArrangement) {
   ClutterViewParams params;
-  params.views = 4;
+  params.views = 5;
+  ASSERT_EQ(params.arrangements.size(), 5u);
   const std::vector<ClutterView> views =
       EvaluateClutterSegmentation(sim::LoadWorldConfig(kRoom), params);
-  ASSERT_EQ(views.size(), 4u);
-  for (int k = 0; k < 4; ++k) {
+  ASSERT_EQ(views.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
     const ClutterView& view = views[k];
     EXPECT_EQ(view.arrangement, params.arrangements[k]);
     EXPECT_GE(view.score.objects, 1) << ToString(view.arrangement);
@@ -85,6 +91,9 @@ TEST(EvaluateClutterSegmentation, TouchingPairsSplitWherePatchesMeetConcavely) {
   params.seed = 5;
   params.first_view = 5;
   params.views = 1;
+  // The arrangement of view 5 when the views took turns at four (any list drawing it touching
+  // draws the same world).
+  params.arrangements = {ClutterArrangement::kTouching};
   const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
   const std::vector<ClutterView> views = EvaluateClutterSegmentation(room, params);
   ASSERT_EQ(views.size(), 1u);
