@@ -56,7 +56,7 @@ bool OctreeParams::IsValid(std::string* error) const {
 }
 
 Octree::Octree(const OrganizedCloud& cloud, const Context& context, const OctreeParams& params)
-    : params_(params) {
+    : params_(params), up_C_(context.normal_C.cast<float>()) {
   std::string error;
   if (!params.IsValid(&error)) throw InputError("OctreeParams: " + error);
   const std::vector<int>& pixels = context.voi_pixels;

@@ -49,6 +49,8 @@ class Octree {
   Octree(const OrganizedCloud& cloud, const Context& context, const OctreeParams& params = {});
 
   const OctreeParams& params() const { return params_; }
+  // The context plane's unit normal in C, the direction of rising key[2].
+  const Eigen::Vector3f& up_C() const { return up_C_; }
   int cell_count() const { return static_cast<int>(cells_.size()); }
   const Cell& cell(int c) const { return cells_[c]; }
   const std::vector<Cell>& cells() const { return cells_; }
@@ -85,6 +87,7 @@ class Octree {
 
  private:
   OctreeParams params_;
+  Eigen::Vector3f up_C_ = Eigen::Vector3f::UnitZ();
   std::vector<Cell> cells_;
   std::vector<int> pixel_begin_;  // cell_count() + 1 offsets into pixels_
   std::vector<int> pixels_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include <pcl/point_types.h>
@@ -348,6 +349,120 @@ void SplitAtConcavePatches(const Octree& octree, const SegmentationParams& param
   *sets = std::move(split);
 }
 
+// Chromaticity r/(r+g+b) etc. is scaled by this, so that seam distances read on the scale of
+// RGB distances.
+constexpr double kChromaScale = 255.0;
+// Cells whose normals lean up (or down) by more than 45 degrees from the horizontal are not
+// sides.
+constexpr float kMaxSideNormalUp = 0.7071f;
+
+// The height layer (key[2]) at which the upper side of the segment of `cells` starts, at its
+// strongest colour seam (SplitAtColourSeams), or none. `band`: seam_band_m in layers.
+std::optional<int> ColourSeamLayer(const Octree& octree, const SegmentationParams& params,
+                                   const std::vector<int>& cells, int band) {
+  int lo = octree.cell(cells[0]).key[2], hi = lo;
+  for (int c : cells) {
+    lo = std::min(lo, octree.cell(c).key[2]);
+    hi = std::max(hi, octree.cell(c).key[2]);
+  }
+  const int layers = hi - lo + 1;
+  if (layers < 2 * band) return std::nullopt;
+  // Per layer: points, point-weighted chromaticity (shading changes brightness, not it) and
+  // the outline's bounds in the plane's x and y [cells].
+  std::vector<double> count(layers, 0.0);
+  std::vector<Eigen::Vector3d> chroma(layers, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector4d> bounds(layers, Eigen::Vector4d(1e9, -1e9, 1e9, -1e9));
+  for (int c : cells) {
+    const Cell& cell = octree.cell(c);
+    // Sides only: a box's top, seen from above, reaches back and takes the light otherwise.
+    if (cell.normal_C.isZero() ||
+        std::abs(cell.normal_C.dot(octree.up_C())) > kMaxSideNormalUp) {
+      continue;
+    }
+    const int z = cell.key[2] - lo;
+    const Eigen::Vector3d rgb = cell.mean_rgb.cast<double>();
+    count[z] += cell.point_count;
+    chroma[z] += cell.point_count * kChromaScale * rgb / std::max(rgb.sum(), 1.0);
+    Eigen::Vector4d& b = bounds[z];
+    b = Eigen::Vector4d(std::min(b[0], double(cell.key[0])), std::max(b[1], double(cell.key[0])),
+                        std::min(b[2], double(cell.key[1])), std::max(b[3], double(cell.key[1])));
+  }
+  // Mean chromaticity, mean outline and points of layers [from, to).
+  auto band_of = [&](int from, int to, Eigen::Vector3d* colour, Eigen::Vector4d* outline) {
+    double points = 0.0;
+    int filled = 0;
+    *colour = Eigen::Vector3d::Zero();
+    *outline = Eigen::Vector4d::Zero();
+    for (int z = from; z < to; ++z) {
+      if (count[z] <= 0.0) continue;
+      points += count[z];
+      *colour += chroma[z];
+      *outline += bounds[z];
+      ++filled;
+    }
+    if (points > 0.0) *colour /= points;
+    if (filled > 0) *outline /= filled;
+    return points;
+  };
+  double points_below = 0.0;
+  const double total = std::accumulate(count.begin(), count.end(), 0.0);
+  const double min_step_cells = params.min_seam_outline_step_m / octree.params().cell_size_m;
+  int best = -1;
+  double best_distance = params.min_seam_colour_distance;
+  for (int s = band; s + band <= layers; ++s) {
+    points_below = std::accumulate(count.begin(), count.begin() + s, 0.0);
+    if (points_below < params.merge_below_points ||
+        total - points_below < params.merge_below_points) {
+      continue;
+    }
+    Eigen::Vector3d colour_below, colour_above;
+    Eigen::Vector4d outline_below, outline_above;
+    if (band_of(s - band, s, &colour_below, &outline_below) <= 0.0 ||
+        band_of(s, s + band, &colour_above, &outline_above) <= 0.0) {
+      continue;
+    }
+    if ((outline_above - outline_below).cwiseAbs().maxCoeff() < min_step_cells) continue;
+    const double distance = (colour_above - colour_below).norm();
+    if (distance > best_distance) best = s, best_distance = distance;
+  }
+  if (best < 0) return std::nullopt;
+  return lo + best;
+}
+
+// Cuts each segment at its strongest horizontal colour seam (min_seam_colour_distance) where
+// its outline steps too (min_seam_outline_step_m).
+void SplitAtColourSeams(const Octree& octree, const SegmentationParams& params,
+                        const std::vector<int>& points, DisjointSets* sets) {
+  const int n = octree.cell_count();
+  const int band = std::max(
+      1, static_cast<int>(std::lround(params.seam_band_m / octree.params().cell_size_m)));
+  std::map<int, std::vector<int>> cells_of;
+  for (int c = 0; c < n; ++c) {
+    const int r = sets->Find(c);
+    if (points[r] >= 2 * params.merge_below_points) cells_of[r].push_back(c);
+  }
+  // The height layer at which each segment's upper side starts, or none.
+  std::map<int, int> seam_of;
+  for (const auto& [root, cells] : cells_of) {
+    if (const auto seam = ColourSeamLayer(octree, params, cells, band)) seam_of[root] = *seam;
+  }
+  if (seam_of.empty()) return;
+  // Neighbours join again unless a seam runs between them.
+  auto side = [&](int c) {
+    const auto it = seam_of.find(sets->Find(c));
+    return it == seam_of.end() ? 0 : (octree.cell(c).key[2] >= it->second ? 2 : 1);
+  };
+  std::vector<int> root(n), side_of(n);
+  for (int c = 0; c < n; ++c) root[c] = sets->Find(c), side_of[c] = side(c);
+  DisjointSets split(n);
+  for (int c = 0; c < n; ++c) {
+    octree.ForEachNeighbour(c, [&](int m) {
+      if (root[m] == root[c] && side_of[m] == side_of[c]) split.Join(c, m);
+    });
+  }
+  *sets = std::move(split);
+}
+
 }  // namespace
 
 bool SegmentationParams::IsValid(std::string* error) const {
@@ -378,6 +493,13 @@ bool SegmentationParams::IsValid(std::string* error) const {
     return fail("max_patch_concave_angle_rad: must be in [0, pi]");
   }
   if (!(max_colour_distance >= 0.0)) return fail("max_colour_distance: must be 0 (off) or more");
+  if (!(min_seam_colour_distance >= 0.0)) {
+    return fail("min_seam_colour_distance: must be 0 (off) or more");
+  }
+  if (!(seam_band_m > 0.0)) return fail("seam_band_m: must be positive");
+  if (!(min_seam_outline_step_m >= 0.0)) {
+    return fail("min_seam_outline_step_m: must be 0 or more");
+  }
   if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
   if (merge_below_points < 0) return fail("merge_below_points: must be 0 (off) or more");
   if (!(max_occluded_gap_m >= 0.0)) return fail("max_occluded_gap_m: must be 0 (off) or more");
@@ -448,6 +570,14 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   // Segments fold concavely between larger patches where two objects touch.
   if (params.convexity_patch_m > 0.0) {
     SplitAtConcavePatches(octree, params, &sets);
+    boundaries = SegmentBorders(octree, &sets);
+    points = PointsPerRoot(octree, &sets);
+    MergeSmallPieces(octree, params, boundaries, &sets, &points);
+  }
+
+  // One object stacked on another of another colour.
+  if (params.min_seam_colour_distance > 0.0) {
+    SplitAtColourSeams(octree, params, points, &sets);
     boundaries = SegmentBorders(octree, &sets);
     points = PointsPerRoot(octree, &sets);
     MergeSmallPieces(octree, params, boundaries, &sets, &points);

@@ -65,6 +65,24 @@ struct SegmentationParams {
   // 367 or 366; 1.5 cm 179 and 366, 3 cm 176 and 364 (docs/recognition.md, "Clutter").
   double convexity_patch_m = 0.02;
   double max_patch_concave_angle_rad = 15.0 * 3.14159265358979 / 180.0;
+  // A segment is cut at the height where the colour of its sides changes most, when it does so
+  // by more than this and the side cells below and above each hold merge_below_points points
+  // (of a segment of twice that at least): one object stacked on another of another colour,
+  // whose flush sides fold nowhere. The colour is the point-weighted
+  // mean chromaticity (r, g, b) / (r + g + b), times 255, of the side cells (normals within 45
+  // degrees of the horizontal: a box's top, seen from above, reaches back and is lit otherwise)
+  // in the seam_band_m below and above; 0 = off. Chosen on the rendered views of seeds 3 and 5
+  // (30 stacked, touching and apart each) and all 53 mOSD scenes: stacked recall 0.649 / 0.679
+  // off, 0.894 / 0.871 at 25, 0.808 / 0.799 at 40, 0.745 / 0.777 at 50, 0.707 / 0.768 at 60;
+  // apart and touching unchanged from 25 up; mOSD 181 of 189 off (precision 0.842), 179 at 25
+  // (0.775), 180 at 40 (0.811), 181 at 50 (0.826): 50 is the lowest that loses no real object,
+  // printed real boxes split below it (docs/recognition.md, "Measured with stacked clutter").
+  double min_seam_colour_distance = 50.0;
+  double seam_band_m = 0.03;
+  // ... and where the mean outline of the band above (its bounds in the plane's x and y) differs
+  // from the band below's by this much on some side: a bottle's printed label changes colour,
+  // not outline [m].
+  double min_seam_outline_step_m = 0.01;
   // Segments with fewer points than this merge into the segment they touch most...
   int merge_below_points = 600;
   // ... and those still smaller than this afterwards are dropped as noise.

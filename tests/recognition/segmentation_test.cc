@@ -43,6 +43,17 @@ testing::SyntheticScene TwoTouchingBoxes() {
                           0.5, 0);
 }
 
+// A box stacked on another of the same depth, shifted 1.5 cm along x, their front and back
+// faces flush; `upper_rgb` is the upper one's colour.
+testing::SyntheticScene StackedBoxes(std::array<unsigned char, 3> upper_rgb) {
+  const std::vector<testing::RayCastBox> boxes = {
+      testing::AxisBox({-0.05, -0.04, 0.0}, {0.05, 0.04, 0.08}, {200, 40, 40}),
+      testing::AxisBox({-0.035, -0.04, 0.08}, {0.065, 0.04, 0.16}, upper_rgb),
+  };
+  return testing::RayCast(boxes, Eigen::Vector3d(0.0, -0.8, 0.35), Eigen::Vector3d(0.0, 0.0, 0.08),
+                          0.5, 0);
+}
+
 // The concave-crease test at its default 15 deg, on depth that is exact (ray cast) and so
 // resolves the crease at any range: a sensor with no depth quantisation to speak of.
 FrontEndParams ExactDepthParams() {
@@ -82,6 +93,9 @@ TEST(TwoTouchingBoxes, JoinWithoutTheConvexAlignment) {
   FrontEndParams params = ExactDepthParams();
   params.segmentation.min_convex_alignment = 0.0;
   params.segmentation.convexity_patch_m = 0.0;
+  // The boxes differ in height and colour: the seam of the taller one's sides, where the lower
+  // one's top ends, would cut the glued pair across both.
+  params.segmentation.min_seam_colour_distance = 0.0;
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
   ASSERT_EQ(result.size(), 1u);
@@ -100,6 +114,34 @@ TEST(TwoTouchingBoxes, PatchConvexitySplitsThemWithoutTheConvexAlignment) {
   EXPECT_EQ(result[0].segments.size(), 2u);
   EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
   EXPECT_GT(BestIou(result, scene.labels, 3), 0.8);
+}
+
+// Issue 12, stacked objects: the sides of a stack change colour where one box stands on the
+// other and their outline steps there; the colour seam cuts them apart where nothing folds...
+TEST(StackedBoxes, SplitAtTheirSidesColourSeam) {
+  const testing::SyntheticScene scene = StackedBoxes({40, 40, 200});
+  FrontEndParams params = ExactDepthParams();
+  ASSERT_GT(params.segmentation.min_seam_colour_distance, 0.0);
+  std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 2u);
+  EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.8);
+
+  params.segmentation.min_seam_colour_distance = 0.0;
+  result = RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 1u) << "the stack no longer needs the seam: choose another";
+}
+
+// ... and only there: boxes of one colour stay one segment, their outline step alone is no seam.
+TEST(StackedBoxes, OfOneColourStayOneSegment) {
+  const testing::SyntheticScene scene = StackedBoxes({200, 40, 40});
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, ExactDepthParams());
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 1u);
 }
 
 // A long low box seen behind a nearer pole that cuts it in two, or two boxes of different heights

@@ -82,18 +82,24 @@ TEST(EvaluateClutterSegmentation, ScoresEveryArrangement) {
   EXPECT_EQ(views[0].score.found, views[0].score.objects);
 }
 
+// View `view` of `seed` alone, drawn with arrangement `arrangement`.
+ClutterViewParams OneView(unsigned seed, int view, ClutterArrangement arrangement) {
+  ClutterViewParams params;
+  params.seed = seed;
+  params.first_view = view;
+  params.views = 1;
+  params.arrangements = {arrangement};
+  return params;
+}
+
 // Issue 12, cause 3: touching objects. View 5 of seed 5, one of the views the patch convexity
 // was chosen on: two purple prisms turned alike stand side by side, a box against a jar, a bowl
 // behind. The cell-level folds alone glue the two prisms into one segment; cut where 2 cm patches
 // meet concavely, every object is found and none is glued.
 TEST(EvaluateClutterSegmentation, TouchingPairsSplitWherePatchesMeetConcavely) {
-  ClutterViewParams params;
-  params.seed = 5;
-  params.first_view = 5;
-  params.views = 1;
   // The arrangement of view 5 when the views took turns at four (any list drawing it touching
   // draws the same world).
-  params.arrangements = {ClutterArrangement::kTouching};
+  const ClutterViewParams params = OneView(5, 5, ClutterArrangement::kTouching);
   const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
   const std::vector<ClutterView> views = EvaluateClutterSegmentation(room, params);
   ASSERT_EQ(views.size(), 1u);
@@ -106,6 +112,28 @@ TEST(EvaluateClutterSegmentation, TouchingPairsSplitWherePatchesMeetConcavely) {
   cells_only.segmentation.convexity_patch_m = 0.0;
   const ClutterView before = EvaluateClutterSegmentation(room, params, cells_only).front();
   EXPECT_GE(before.score.glued, 2) << "the view no longer shows the glued pair: choose another";
+}
+
+// Stacked objects: view 9 of seed 5 drawn stacked, one of the views the seam colour distance was
+// chosen on. An object stands on another of another colour, their sides flush: nothing folds
+// between them, and without the colour seam they are one segment; cut at the seam, every object
+// is found and none is glued.
+TEST(EvaluateClutterSegmentation, StackedPairsSplitAtTheirSidesColourSeam) {
+  const ClutterViewParams params = OneView(5, 9, ClutterArrangement::kStacked);
+  const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
+  const ClutterView view = EvaluateClutterSegmentation(room, params).front();
+  int stacked = 0;
+  ClutterScene scene;
+  RenderClutterView(ClutterGenerator(room, params), 9, sim::TestBenchOptions{}, &scene);
+  for (const sim::ObjectConfig& object : scene.world.objects) stacked += object.placement.Stacked();
+  EXPECT_GE(stacked, 1);
+  EXPECT_EQ(view.score.glued, 0);
+  EXPECT_EQ(view.score.found, view.score.objects);
+
+  recognition::FrontEndParams no_seams;
+  no_seams.segmentation.min_seam_colour_distance = 0.0;
+  const ClutterView before = EvaluateClutterSegmentation(room, params, no_seams).front();
+  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
 }
 
 TEST(ClutterViewParams, NamesTheFieldItRejects) {
