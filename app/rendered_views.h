@@ -17,14 +17,16 @@ struct RenderedViewFlags {
   unsigned seed = 1;
   sim::GlContextKind context = sim::GlContextKind::kOsmesa;
   // View k is arranged as arrangements[k % size].
-  std::vector<training::ClutterArrangement> arrangements = training::ClutterViewParams{}.arrangements;
+  std::vector<training::ClutterArrangement> arrangements =
+      training::ClutterViewParams{}.arrangements;
 
   // The generator's params for these flags.
   training::ClutterViewParams Params() const;
 };
 
 // Declares --rendered (at least 0; `rendered_help` says what the subcommand does with the views),
-// --world, --seed, --arrangements and --context: evaluate-segmentation and sensor-stats share this declaration.
+// --world, --seed, --arrangements and --context: evaluate-segmentation and sensor-stats share
+// this declaration.
 void DeclareRenderedViewOptions(CommandOptions* options, RenderedViewFlags* flags,
                                 const std::string& rendered_help);
 

@@ -404,13 +404,12 @@ std::optional<int> ColourSeamLayer(const Octree& octree, const SegmentationParam
     if (filled > 0) *outline /= filled;
     return points;
   };
-  double points_below = 0.0;
   const double total = std::accumulate(count.begin(), count.end(), 0.0);
   const double min_step_cells = params.min_seam_outline_step_m / octree.params().cell_size_m;
   int best = -1;
   double best_distance = params.min_seam_colour_distance;
   for (int s = band; s + band <= layers; ++s) {
-    points_below = std::accumulate(count.begin(), count.begin() + s, 0.0);
+    const double points_below = std::accumulate(count.begin(), count.begin() + s, 0.0);
     if (points_below < params.merge_below_points ||
         total - points_below < params.merge_below_points) {
       continue;
@@ -567,20 +566,23 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
   // Small pieces (noise, handles, fringes) join the segment they share the longest border with.
   MergeSmallPieces(octree, params, boundaries, &sets, &points);
 
-  // Segments fold concavely between larger patches where two objects touch.
-  if (params.convexity_patch_m > 0.0) {
-    SplitAtConcavePatches(octree, params, &sets);
+  // After a split, pieces too small to stand alone join the segment they touch most again.
+  auto merge_small_pieces_again = [&] {
     boundaries = SegmentBorders(octree, &sets);
     points = PointsPerRoot(octree, &sets);
     MergeSmallPieces(octree, params, boundaries, &sets, &points);
+  };
+
+  // Segments fold concavely between larger patches where two objects touch.
+  if (params.convexity_patch_m > 0.0) {
+    SplitAtConcavePatches(octree, params, &sets);
+    merge_small_pieces_again();
   }
 
   // One object stacked on another of another colour.
   if (params.min_seam_colour_distance > 0.0) {
     SplitAtColourSeams(octree, params, points, &sets);
-    boundaries = SegmentBorders(octree, &sets);
-    points = PointsPerRoot(octree, &sets);
-    MergeSmallPieces(octree, params, boundaries, &sets, &points);
+    merge_small_pieces_again();
   }
 
   // Parts of one object that a nearer one splits: the gap between them is hidden.

@@ -219,6 +219,11 @@ Hull MakeHull(const Mesh& mesh, const std::string& where) {
   return hull;
 }
 
+// Whether an object at X_WO stands: its z axis within kMaxStandingTiltRad of the vertical.
+bool Upright(const RigidTransform& X_WO) {
+  return X_WO.linear()(2, 2) >= std::cos(kMaxStandingTiltRad);
+}
+
 // Keeps the deepest contact between two collision objects.
 struct ClosestContact final : btCollisionWorld::ContactResultCallback {
   btScalar distance = BT_LARGE_FLOAT;
@@ -269,6 +274,13 @@ struct PhysicsWorld::Impl {
   std::string Describe(std::size_t i) const {
     return (world.file.empty() ? std::string("world") : world.file) + ": objects[" +
            std::to_string(i) + "] '" + world.objects[i].name + "'";
+  }
+  // Describe(i) with how a fixed or stacked object i was placed: "... (fixed placement)",
+  // "... (on 'box')".
+  std::string DescribeGivenSpot(std::size_t i) const {
+    const ObjectPlacement& placement = world.objects[i].placement;
+    return Describe(i) + (placement.Stacked() ? " (on '" + placement.on_object + "')"
+                                              : std::string(" (fixed placement)"));
   }
   // `shape` is owned by `shapes`.
   btRigidBody* AddStatic(btCollisionShape* shape, const btTransform& X_WS, const std::string& name);
@@ -508,8 +520,7 @@ std::string PhysicsWorld::Impl::OffSupport(const Object& object) const {
   const RigidTransform X_WO_i = X_WO(object);
   const double base_z = X_WO_i.translation().z() + object.hull->bottom_z_m;
   const double top_z = X_WO(support).translation().z() + support.hull->top_z_m;
-  if (X_WO_i.linear()(2, 2) < std::cos(kMaxStandingTiltRad) ||
-      std::abs(base_z - top_z) > kRestHeightToleranceM) {
+  if (!Upright(X_WO_i) || std::abs(base_z - top_z) > kRestHeightToleranceM) {
     return "does not stay on object '" + support.config->name + "' (slid off or toppled)";
   }
   return "";
@@ -547,9 +558,7 @@ void PhysicsWorld::Impl::Spawn(std::size_t i, const std::vector<std::size_t>& pl
                             : SpawnTransform(object, (*placement.fixed_xy_m)[0],
                                              (*placement.fixed_xy_m)[1], placement.fixed_yaw_rad));
     if (const int other = Blocking(i, placed, 0.0); other >= 0) {
-      throw InputError(Describe(i) + (placement.Stacked() ? " (on '" + placement.on_object + "')"
-                                                          : std::string(" (fixed placement)")) +
-                       " overlaps object '" + objects[other].config->name +
+      throw InputError(DescribeGivenSpot(i) + " overlaps object '" + objects[other].config->name +
                        "' at its spot; move one of them");
     }
     return;
@@ -623,8 +632,7 @@ std::vector<std::pair<std::size_t, std::string>> PhysicsWorld::Impl::FindMisplac
       why[i] = OffSupport(object);
     } else if (base_z < top_z - kFellBelowM || !OnTableTop(*object.table, p.x(), p.y())) {
       why[i] = "fell off table '" + object.table->name + "'";
-    } else if (X_WO_i.linear()(2, 2) < std::cos(kMaxStandingTiltRad) ||
-               base_z > top_z + kRestHeightToleranceM) {
+    } else if (!Upright(X_WO_i) || base_z > top_z + kRestHeightToleranceM) {
       why[i] =
           "does not stand on table '" + object.table->name + "' (toppled or on another object)";
     }
@@ -663,11 +671,11 @@ std::vector<std::pair<std::size_t, std::string>> PhysicsWorld::Impl::FindMisplac
     if (why[i].empty()) continue;
     const Object& object = objects[i];
     if (object.config->placement.Stacked()) {
-      throw InputError(Describe(i) + " (on '" + object.config->placement.on_object + "') " +
-                       why[i] + " after settling; move it or stack it on a flat top");
+      throw InputError(DescribeGivenSpot(i) + " " + why[i] +
+                       " after settling; move it or stack it on a flat top");
     }
     if (object.config->placement.fixed_xy_m) {
-      throw InputError(Describe(i) + " (fixed placement) " + why[i] + " after settling; move it");
+      throw InputError(DescribeGivenSpot(i) + " " + why[i] + " after settling; move it");
     }
     misplaced.emplace_back(i, why[i]);
   }

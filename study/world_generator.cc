@@ -443,6 +443,7 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
     int placed_here = 0;
     for (int tries = 0; tries < kPlacementTriesPerObject * wanted && placed_here < wanted; ++tries) {
       const Footprint& f = draw.Pick(clutter_);
+      const std::string name = f.model + "_" + std::to_string(w.objects.size() + 1);
       const ClutterPlacement how = draw.Pick(d.clutter_placements);
       const bool touching = how == ClutterPlacement::kTouching && t.unpaired >= 0;
       if (how == ClutterPlacement::kStacked && t.unpaired >= 0 &&
@@ -456,7 +457,7 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
           continue;
         }
         sim::ObjectConfig object;
-        object.name = f.model + "_" + std::to_string(w.objects.size() + 1);
+        object.name = name;
         object.model = f.model;
         object.placement.table = t.table->name;
         object.placement.on_object = w.objects[t.unpaired_object].name;
@@ -486,8 +487,7 @@ GeneratedWorld WorldGenerator::Make(std::uint32_t seed, int attempt) const {
       t.unpaired = touching ? -1 : index;
       t.unpaired_object = static_cast<int>(w.objects.size());
       t.unpaired_footprint = &f;
-      w.objects.push_back(Placed(f.model + "_" + std::to_string(w.objects.size() + 1), f.model,
-                                 *t.table, r));
+      w.objects.push_back(Placed(name, f.model, *t.table, r));
       ++placed_here;
       ++out.clutter;
     }

@@ -177,8 +177,8 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
   scene.world.objects.clear();
   std::vector<Placed> placed;
   const Eigen::Vector2d camera_xy(scene.base.x_m, scene.base.y_m);
-  // The last object placed alone, which the next one pairs with (touching, behind or on it);
-  // -1 when the next one stands alone. A first no second fits with after kMaxPairTries stays
+  // The last object placed alone (always the last placed), which the next one pairs with
+  // (touching, behind or on it); -1 when the next one stands alone. A first no second fits with after kMaxPairTries stays
   // alone (one at the table's far edge has no room behind it).
   int open_first = -1, pair_tries = 0;
   for (int attempt = 0; attempt < 40 * wanted && static_cast<int>(placed.size()) < wanted;
@@ -194,7 +194,7 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
       const double side = rng() % 2 ? 1.0 : -1.0;
       candidate.xy = first->xy + side * (first->footprint->half_x_m + footprint.half_x_m +
                                          kTouchingGapM) * axis;
-      candidate.partner = static_cast<int>(placed.size()) - 1;
+      candidate.partner = open_first;
     } else if (first != nullptr && scene.arrangement == ClutterArrangement::kOcclusion) {
       // Behind the first along the camera's line of sight, shifted sideways by up to half of it.
       const Eigen::Vector2d ray = (first->xy - camera_xy).normalized();
@@ -202,7 +202,7 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
       const double behind = first->footprint->Radius() + footprint.Radius() + uniform(0.005, 0.05);
       candidate.xy = first->xy + behind * ray +
                      uniform(-0.5, 0.5) * first->footprint->Radius() * across;
-      candidate.partner = static_cast<int>(placed.size()) - 1;
+      candidate.partner = open_first;
     } else if (first != nullptr && scene.arrangement == ClutterArrangement::kStacked &&
                TopHoldsAnything(first->footprint->top_half_x_m, first->footprint->top_half_y_m)) {
       // On the first's top, its centre within a quarter of the top's half extents of the
@@ -216,7 +216,7 @@ ClutterScene ClutterGenerator::Make(int index, int attempt) const {
       const double reach_y = kStackReach * first->footprint->top_half_y_m;
       candidate.offset_m = Eigen::Vector2d(uniform(-reach_x, reach_x), uniform(-reach_y, reach_y));
       candidate.xy = first->xy + Eigen::Rotation2Dd(first->yaw_rad) * candidate.offset_m;
-      candidate.partner = static_cast<int>(placed.size()) - 1;
+      candidate.partner = open_first;
       candidate.stacked = true;
     } else {
       candidate.xy = Eigen::Vector2d(table.center_m[0] + uniform(-0.5, 0.5) * table.size_m[0],
