@@ -207,6 +207,16 @@ void JoinOccludedParts(const Octree& octree, const OrganizedCloud& cloud,
   for (const auto& [a, b] : joins) sets->Join(a, b);
 }
 
+// Chromaticity r/(r+g+b) etc. is scaled by this, so that colour distances read on the scale of
+// RGB distances.
+constexpr double kChromaScale = 255.0;
+
+// A cell's points times their mean chromaticity (shading changes brightness, not it).
+Eigen::Vector3d WeightedChroma(const Cell& cell) {
+  const Eigen::Vector3d rgb = cell.mean_rgb.cast<double>();
+  return cell.point_count * kChromaScale * rgb / std::max(rgb.sum(), 1.0);
+}
+
 // Points per root of sets (zero for cells that are not roots).
 std::vector<int> PointsPerRoot(const Octree& octree, DisjointSets* sets) {
   std::vector<int> points(octree.cell_count(), 0);
@@ -245,6 +255,20 @@ void MergeSmallPieces(const Octree& octree, const SegmentationParams& params,
       if (sets->Find(c) == c && points[c] < params.merge_below_points) small.push_back(c);
     }
     std::sort(small.begin(), small.end(), [&](int a, int b) { return points[a] < points[b]; });
+    // Point-weighted chromaticity per root, for the colour gate.
+    std::vector<Eigen::Vector3d> chroma;
+    if (params.min_kept_piece_colour_distance > 0.0) {
+      chroma.assign(n, Eigen::Vector3d::Zero());
+      for (int c = 0; c < n; ++c) chroma[sets->Find(c)] += WeightedChroma(octree.cell(c));
+    }
+    // A piece big enough to stand alone keeps apart from a neighbour of another colour: the
+    // sliver of an object that a nearer one hides, not a fragment of that neighbour.
+    auto keeps_apart = [&](int piece, int other) {
+      if (chroma.empty() || points[piece] < params.min_segment_points) return false;
+      const Eigen::Vector3d a = chroma[piece] / std::max(points[piece], 1);
+      const Eigen::Vector3d b = chroma[other] / std::max(points[other], 1);
+      return (a - b).norm() > params.min_kept_piece_colour_distance;
+    };
     for (int s : small) {
       if (sets->Find(s) != s) continue;
       int best = -1, best_contact = 0;
@@ -256,8 +280,15 @@ void MergeSmallPieces(const Octree& octree, const SegmentationParams& params,
         const int other = sets->Find(it->first.second);
         if (other != s && it->second > best_contact) best = other, best_contact = it->second;
       }
-      if (best < 0) continue;
+      if (best < 0 || keeps_apart(s, best)) continue;
       sets->Join(s, best);
+      if (!chroma.empty()) {
+        const int root = sets->Find(s);
+        const Eigen::Vector3d sum = chroma[s] + chroma[best];
+        const int total = points[s] + points[best];
+        chroma[root] = sum;
+        points[root] = total;
+      }
       merged = true;
     }
     if (merged) points = PointsPerRoot(octree, sets);
@@ -349,17 +380,132 @@ void SplitAtConcavePatches(const Octree& octree, const SegmentationParams& param
   *sets = std::move(split);
 }
 
-// Chromaticity r/(r+g+b) etc. is scaled by this, so that seam distances read on the scale of
-// RGB distances.
-constexpr double kChromaScale = 255.0;
 // Cells whose normals lean up (or down) by more than 45 degrees from the horizontal are not
 // sides.
 constexpr float kMaxSideNormalUp = 0.7071f;
+// Cells whose normals lie within 25 degrees of up are a top (a ledge when sides rise above it).
+constexpr float kMinLedgeNormalUp = 0.9063f;
+
+// Side normals' azimuths are histogrammed in this many bins round the up axis.
+constexpr int kFacingBins = 12;
+
+// What a segment's sides show in one height layer of the octree.
+struct SideLayer {
+  double points = 0.0;       // all the layer's points
+  double side_points = 0.0;  // those of side cells
+  double top_points = 0.0;   // those of cells facing up (kMinLedgeNormalUp)
+  Eigen::Vector3d chroma = Eigen::Vector3d::Zero();  // side points' chromaticity, summed
+  // The side cells' bounds in the plane's x and y [cells]: min x, max x, min y, max y.
+  Eigen::Vector4d bounds{1e9, -1e9, 1e9, -1e9};
+  // Side points by the azimuth their normal faces, softly binned.
+  std::array<double, kFacingBins> facing{};
+};
+
+// The same over a band of layers: means, and the facing histogram normalised.
+struct SideBand {
+  double side_points = 0.0, top_points = 0.0;
+  Eigen::Vector3d colour = Eigen::Vector3d::Zero();
+  Eigen::Vector4d outline = Eigen::Vector4d::Zero();
+  std::array<double, kFacingBins> facing{};
+};
+
+SideBand BandOf(const std::vector<SideLayer>& layers, int from, int to) {
+  SideBand band;
+  int filled = 0;
+  for (int z = from; z < to; ++z) {
+    const SideLayer& layer = layers[z];
+    band.top_points += layer.top_points;
+    if (layer.side_points <= 0.0) continue;
+    band.side_points += layer.side_points;
+    band.colour += layer.chroma;
+    band.outline += layer.bounds;
+    for (int k = 0; k < kFacingBins; ++k) band.facing[k] += layer.facing[k];
+    ++filled;
+  }
+  if (band.side_points > 0.0) {
+    band.colour /= band.side_points;
+    for (double& f : band.facing) f /= band.side_points;
+  }
+  if (filled > 0) band.outline /= filled;
+  return band;
+}
+
+std::vector<SideLayer> SideLayers(const Octree& octree, const std::vector<int>& cells, int lo,
+                                  int layers) {
+  // Two horizontal axes to measure azimuths against.
+  const Eigen::Vector3f up = octree.up_C();
+  Eigen::Vector3f x = up.unitOrthogonal();
+  const Eigen::Vector3f y = up.cross(x);
+  std::vector<SideLayer> side(layers);
+  for (int c : cells) {
+    const Cell& cell = octree.cell(c);
+    SideLayer& layer = side[cell.key[2] - lo];
+    layer.points += cell.point_count;
+    if (cell.normal_C.isZero()) continue;
+    const float normal_up = cell.normal_C.dot(up);
+    if (normal_up >= kMinLedgeNormalUp) layer.top_points += cell.point_count;
+    // Sides only: a box's top, seen from above, reaches back and takes the light otherwise.
+    if (std::abs(normal_up) > kMaxSideNormalUp) continue;
+    layer.side_points += cell.point_count;
+    layer.chroma += WeightedChroma(cell);
+    Eigen::Vector4d& b = layer.bounds;
+    b = Eigen::Vector4d(std::min(b[0], double(cell.key[0])), std::max(b[1], double(cell.key[0])),
+                        std::min(b[2], double(cell.key[1])), std::max(b[3], double(cell.key[1])));
+    const double azimuth = std::atan2(cell.normal_C.dot(y), cell.normal_C.dot(x));
+    const double at = (azimuth + M_PI) / (2.0 * M_PI) * kFacingBins;
+    const int k = static_cast<int>(std::floor(at));
+    const double w = at - k;
+    layer.facing[((k % kFacingBins) + kFacingBins) % kFacingBins] += (1.0 - w) * cell.point_count;
+    layer.facing[(((k + 1) % kFacingBins) + kFacingBins) % kFacingBins] += w * cell.point_count;
+  }
+  return side;
+}
+
+// Simpson's index of a band's facing histogram: about 0.5 for one flat face, 0.25 for two,
+// 0.15 for a cylinder's front half.
+double FacingConcentration(const SideBand& band) {
+  double sum = 0.0;
+  for (double f : band.facing) sum += f * f;
+  return sum;
+}
+
+// Whether the band above stands within the band below's outline, give or take `margin` cells: an
+// object on a support, not the part of one that rises above a nearer object hiding the rest.
+bool Supported(const SideBand& below, const SideBand& above, double margin) {
+  return above.outline[0] >= below.outline[0] - margin &&
+         above.outline[1] <= below.outline[1] + margin &&
+         above.outline[2] >= below.outline[2] - margin &&
+         above.outline[3] <= below.outline[3] + margin;
+}
+
+// How strongly a seam between bands `below` and `above` shows one object standing on another,
+// as a multiple of what a cut needs (>= 1: cut), or 0 when their outlines do not step.
+double SeamStrength(const SideBand& below, const SideBand& above,
+                    const SegmentationParams& params, double min_step_cells) {
+  if ((above.outline - below.outline).cwiseAbs().maxCoeff() < min_step_cells) return 0.0;
+  const double colour = (above.colour - below.colour).norm();
+  // A top facing up just below the seam, with sides rising above it, is a support: a smaller
+  // colour change suffices there.
+  const bool on_ledge = params.min_ledge_seam_colour_distance > 0.0 &&
+                        below.top_points >= params.min_seam_ledge_points;
+  double strength = 0.0;
+  if (params.min_seam_colour_distance > 0.0) strength = colour / params.min_seam_colour_distance;
+  if (on_ledge) strength = std::max(strength, colour / params.min_ledge_seam_colour_distance);
+  if (params.min_seam_facing_change > 0.0 && Supported(below, above, min_step_cells) &&
+      FacingConcentration(below) >= params.min_seam_facing_concentration &&
+      FacingConcentration(above) >= params.min_seam_facing_concentration) {
+    // Total variation between the directions the sides face: a box set turned on another.
+    double change = 0.0;
+    for (int k = 0; k < kFacingBins; ++k) change += std::abs(above.facing[k] - below.facing[k]);
+    strength = std::max(strength, 0.5 * change / params.min_seam_facing_change);
+  }
+  return strength;
+}
 
 // The height layer (key[2]) at which the upper side of the segment of `cells` starts, at its
-// strongest colour seam (SplitAtColourSeams), or none. `band`: seam_band_m in layers.
-std::optional<int> ColourSeamLayer(const Octree& octree, const SegmentationParams& params,
-                                   const std::vector<int>& cells, int band) {
+// strongest seam (SplitAtSeams), or none. `band`: seam_band_m in layers.
+std::optional<int> SeamLayer(const Octree& octree, const SegmentationParams& params,
+                             const std::vector<int>& cells, int band) {
   int lo = octree.cell(cells[0]).key[2], hi = lo;
   for (int c : cells) {
     lo = std::min(lo, octree.cell(c).key[2]);
@@ -367,70 +513,34 @@ std::optional<int> ColourSeamLayer(const Octree& octree, const SegmentationParam
   }
   const int layers = hi - lo + 1;
   if (layers < 2 * band) return std::nullopt;
-  // Per layer: points, point-weighted chromaticity (shading changes brightness, not it) and
-  // the outline's bounds in the plane's x and y [cells].
-  std::vector<double> count(layers, 0.0);
-  std::vector<Eigen::Vector3d> chroma(layers, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector4d> bounds(layers, Eigen::Vector4d(1e9, -1e9, 1e9, -1e9));
-  for (int c : cells) {
-    const Cell& cell = octree.cell(c);
-    // Sides only: a box's top, seen from above, reaches back and takes the light otherwise.
-    if (cell.normal_C.isZero() ||
-        std::abs(cell.normal_C.dot(octree.up_C())) > kMaxSideNormalUp) {
-      continue;
-    }
-    const int z = cell.key[2] - lo;
-    const Eigen::Vector3d rgb = cell.mean_rgb.cast<double>();
-    count[z] += cell.point_count;
-    chroma[z] += cell.point_count * kChromaScale * rgb / std::max(rgb.sum(), 1.0);
-    Eigen::Vector4d& b = bounds[z];
-    b = Eigen::Vector4d(std::min(b[0], double(cell.key[0])), std::max(b[1], double(cell.key[0])),
-                        std::min(b[2], double(cell.key[1])), std::max(b[3], double(cell.key[1])));
-  }
-  // Mean chromaticity, mean outline and points of layers [from, to).
-  auto band_of = [&](int from, int to, Eigen::Vector3d* colour, Eigen::Vector4d* outline) {
-    double points = 0.0;
-    int filled = 0;
-    *colour = Eigen::Vector3d::Zero();
-    *outline = Eigen::Vector4d::Zero();
-    for (int z = from; z < to; ++z) {
-      if (count[z] <= 0.0) continue;
-      points += count[z];
-      *colour += chroma[z];
-      *outline += bounds[z];
-      ++filled;
-    }
-    if (points > 0.0) *colour /= points;
-    if (filled > 0) *outline /= filled;
-    return points;
-  };
-  const double total = std::accumulate(count.begin(), count.end(), 0.0);
+  const std::vector<SideLayer> side = SideLayers(octree, cells, lo, layers);
+  double total = 0.0;
+  for (const SideLayer& layer : side) total += layer.points;
   const double min_step_cells = params.min_seam_outline_step_m / octree.params().cell_size_m;
   int best = -1;
-  double best_distance = params.min_seam_colour_distance;
-  for (int s = band; s + band <= layers; ++s) {
-    const double points_below = std::accumulate(count.begin(), count.begin() + s, 0.0);
-    if (points_below < params.merge_below_points ||
+  double best_strength = 1.0;
+  double points_below = 0.0;
+  for (int s = 0; s + band <= layers; ++s) {
+    if (s > 0) points_below += side[s - 1].points;
+    if (s < band || points_below < params.merge_below_points ||
         total - points_below < params.merge_below_points) {
       continue;
     }
-    Eigen::Vector3d colour_below, colour_above;
-    Eigen::Vector4d outline_below, outline_above;
-    if (band_of(s - band, s, &colour_below, &outline_below) <= 0.0 ||
-        band_of(s, s + band, &colour_above, &outline_above) <= 0.0) {
-      continue;
-    }
-    if ((outline_above - outline_below).cwiseAbs().maxCoeff() < min_step_cells) continue;
-    const double distance = (colour_above - colour_below).norm();
-    if (distance > best_distance) best = s, best_distance = distance;
+    SideBand below = BandOf(side, s - band, s);
+    const SideBand above = BandOf(side, s, s + band);
+    // The lower object's top may share the seam's layer with the upper one's first sides.
+    below.top_points += side[s].top_points;
+    if (below.side_points <= 0.0 || above.side_points <= 0.0) continue;
+    const double strength = SeamStrength(below, above, params, min_step_cells);
+    if (strength > best_strength) best = s, best_strength = strength;
   }
   if (best < 0) return std::nullopt;
   return lo + best;
 }
 
-// Cuts each segment at its strongest horizontal colour seam (min_seam_colour_distance) where
-// its outline steps too (min_seam_outline_step_m).
-void SplitAtColourSeams(const Octree& octree, const SegmentationParams& params,
+// Cuts each segment at its strongest horizontal seam (SeamStrength: the sides change colour, or
+// the directions they face, where the outline steps).
+void SplitAtSeams(const Octree& octree, const SegmentationParams& params,
                         const std::vector<int>& points, DisjointSets* sets) {
   const int n = octree.cell_count();
   const int band = std::max(
@@ -443,7 +553,7 @@ void SplitAtColourSeams(const Octree& octree, const SegmentationParams& params,
   // The height layer at which each segment's upper side starts, or none.
   std::map<int, int> seam_of;
   for (const auto& [root, cells] : cells_of) {
-    if (const auto seam = ColourSeamLayer(octree, params, cells, band)) seam_of[root] = *seam;
+    if (const auto seam = SeamLayer(octree, params, cells, band)) seam_of[root] = *seam;
   }
   if (seam_of.empty()) return;
   // Neighbours join again unless a seam runs between them.
@@ -498,6 +608,16 @@ bool SegmentationParams::IsValid(std::string* error) const {
   if (!(seam_band_m > 0.0)) return fail("seam_band_m: must be positive");
   if (!(min_seam_outline_step_m >= 0.0)) {
     return fail("min_seam_outline_step_m: must be 0 or more");
+  }
+  if (!(min_ledge_seam_colour_distance >= 0.0)) {
+    return fail("min_ledge_seam_colour_distance: must be 0 (off) or more");
+  }
+  if (!(min_seam_ledge_points >= 0.0)) return fail("min_seam_ledge_points: must be 0 or more");
+  if (!(min_kept_piece_colour_distance >= 0.0)) {
+    return fail("min_kept_piece_colour_distance: must be 0 (off) or more");
+  }
+  if (!(min_seam_facing_change >= 0.0 && min_seam_facing_change <= 1.0)) {
+    return fail("min_seam_facing_change: must be 0 (off) or in (0, 1]");
   }
   if (min_segment_points < 1) return fail("min_segment_points: must be at least 1");
   if (merge_below_points < 0) return fail("merge_below_points: must be 0 (off) or more");
@@ -579,9 +699,10 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
     merge_small_pieces_again();
   }
 
-  // One object stacked on another of another colour.
-  if (params.min_seam_colour_distance > 0.0) {
-    SplitAtColourSeams(octree, params, points, &sets);
+  // One object stacked on another: its sides change colour or the directions they face.
+  if (params.min_seam_colour_distance > 0.0 || params.min_ledge_seam_colour_distance > 0.0 ||
+      params.min_seam_facing_change > 0.0) {
+    SplitAtSeams(octree, params, points, &sets);
     merge_small_pieces_again();
   }
 

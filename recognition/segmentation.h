@@ -83,8 +83,32 @@ struct SegmentationParams {
   // from the band below's by this much on some side: a bottle's printed label changes colour,
   // not outline [m].
   double min_seam_outline_step_m = 0.01;
+  // A seam just above a ledge (cells facing up, within 25 degrees, holding at least
+  // min_seam_ledge_points points in the seam_band_m below the seam or in its own layer: the lower
+  // object's top) needs only this colour distance; 0 = no ledge rule. Chosen with the two below
+  // on the tuning seeds 3 and 5 (30 stacked, touching and apart views each) and all 53 mOSD
+  // scenes: 15 or 25 with 50 points cut as much, 150 or 400 points less (docs/recognition.md,
+  // "Turned and same-colour stacks").
+  double min_ledge_seam_colour_distance = 25.0;
+  double min_seam_ledge_points = 50.0;
+  // ... or where the directions its sides face change by this much (total variation between the
+  // bands' histograms of side-normal azimuths, 0..1: a box turned on another of its colour) while
+  // the band above stands within the outline of the band below, give or take
+  // min_seam_outline_step_m (not the top of an object that rises above a nearer one); 0 = off.
+  // 0.15 and 0.2 found a few more rendered objects for more extra segments on mOSD, 0.3 and up
+  // fewer; without the outline test touching and apart objects were cut too.
+  double min_seam_facing_change = 0.25;
+  // ... between bands whose sides face few directions: Simpson's index of the facing histogram
+  // at least this; 0 = no such test. 0.25 lost most of the facing rule's stacks, 0.2 changed
+  // nothing: off.
+  double min_seam_facing_concentration = 0.0;
   // Segments with fewer points than this merge into the segment they touch most...
   int merge_below_points = 600;
+  // ... unless they hold min_segment_points and their mean chromaticity (times 255, as the seam's)
+  // differs from that segment's by more than this: the visible sliver of an object that a nearer
+  // one hides; 0 = off. Chosen on the tuning seeds 3 and 5 and all mOSD: 20 and 35 found as many
+  // touching objects, 20 cost mOSD precision (0.808 against 0.823), 50 one touching object.
+  double min_kept_piece_colour_distance = 35.0;
   // ... and those still smaller than this afterwards are dropped as noise.
   int min_segment_points = 300;
   // Two segments join as parts of one occluded object when the straight gap between their

@@ -33,6 +33,19 @@ double BestIou(const std::vector<ContextSegments>& result, const std::vector<int
   return best;
 }
 
+// Segments of the scene's one context: each of its two boxes (labels 2 and 3) one of them, or,
+// with `split` false, both in one.
+void ExpectBoxesSplit(const testing::SyntheticScene& scene, const FrontEndParams& params,
+                      bool split, const char* why = "") {
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), split ? 2u : 1u) << why;
+  if (!split) return;
+  EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
+  EXPECT_GT(BestIou(result, scene.labels, 3), 0.8);
+}
+
 // A tall box and a lower box, standing out in front of it, touching along x = 0.
 testing::SyntheticScene TwoTouchingBoxes() {
   const std::vector<testing::RayCastBox> boxes = {
@@ -96,6 +109,8 @@ TEST(TwoTouchingBoxes, JoinWithoutTheConvexAlignment) {
   // The boxes differ in height and colour: the seam of the taller one's sides, where the lower
   // one's top ends, would cut the glued pair across both.
   params.segmentation.min_seam_colour_distance = 0.0;
+  params.segmentation.min_ledge_seam_colour_distance = 0.0;
+  params.segmentation.min_seam_facing_change = 0.0;
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
   ASSERT_EQ(result.size(), 1u);
@@ -122,22 +137,55 @@ TEST(StackedBoxes, SplitAtTheirSidesColourSeam) {
   const testing::SyntheticScene scene = StackedBoxes({40, 40, 200});
   FrontEndParams params = ExactDepthParams();
   ASSERT_GT(params.segmentation.min_seam_colour_distance, 0.0);
-  std::vector<ContextSegments> result =
-      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
-  ASSERT_EQ(result.size(), 1u);
-  EXPECT_EQ(result[0].segments.size(), 2u);
-  EXPECT_GT(BestIou(result, scene.labels, 2), 0.8);
-  EXPECT_GT(BestIou(result, scene.labels, 3), 0.8);
+  ExpectBoxesSplit(scene, params, true);
 
   params.segmentation.min_seam_colour_distance = 0.0;
-  result = RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, params);
-  ASSERT_EQ(result.size(), 1u);
-  EXPECT_EQ(result[0].segments.size(), 1u) << "the stack no longer needs the seam: choose another";
+  params.segmentation.min_ledge_seam_colour_distance = 0.0;
+  ExpectBoxesSplit(scene, params, false, "the stack no longer needs the seam: choose another");
 }
 
 // ... and only there: boxes of one colour stay one segment, their outline step alone is no seam.
 TEST(StackedBoxes, OfOneColourStayOneSegment) {
   const testing::SyntheticScene scene = StackedBoxes({200, 40, 40});
+  const std::vector<ContextSegments> result =
+      RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, ExactDepthParams());
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0].segments.size(), 1u);
+}
+
+// A box of the lower one's colour standing on it turned by 40 degrees: the sides change the
+// directions they face where it stands, not their colour...
+testing::SyntheticScene TurnedBoxOnABox() {
+  testing::RayCastBox upper = testing::StandingBox({0.0, 0.0}, {0.07, 0.05, 0.08}, 40.0 * M_PI / 180);
+  upper.X_WB.translation().z() = 0.08;
+  upper.rgb = {200, 40, 40};
+  const std::vector<testing::RayCastBox> boxes = {
+      testing::AxisBox({-0.05, -0.05, 0.0}, {0.05, 0.05, 0.08}, {200, 40, 40}), upper};
+  return testing::RayCast(boxes, Eigen::Vector3d(0.25, -0.75, 0.4), Eigen::Vector3d(0.0, 0.0, 0.08),
+                          0.5, 0);
+}
+
+TEST(StackedBoxes, TurnedOnEachOtherSplitWhereTheirSidesFaceElsewhere) {
+  const testing::SyntheticScene scene = TurnedBoxOnABox();
+  // Ray-cast depth shows the concave fold where the upper box meets the lower one's top, which
+  // the Kinect's noise blurs on rendered stacks: with the fold tests off only the seam can cut.
+  FrontEndParams params = ExactDepthParams();
+  params.segmentation.convexity_patch_m = 0.0;
+  params.segmentation.max_concave_angle_rad = M_PI;
+  params.segmentation.min_crease_rise_rad = 0.0;
+  ASSERT_GT(params.segmentation.min_seam_facing_change, 0.0);
+  ExpectBoxesSplit(scene, params, true);
+
+  params.segmentation.min_seam_facing_change = 0.0;
+  ExpectBoxesSplit(scene, params, false, "the stack no longer needs the facing rule");
+}
+
+// ... while a tall box of one colour, whose sides face the same ways all the way up, stays whole.
+TEST(StackedBoxes, ATallBoxStaysWholeUnderTheFacingRule) {
+  testing::RayCastBox tall = testing::StandingBox({0.0, 0.0}, {0.08, 0.06, 0.2}, 30.0 * M_PI / 180);
+  tall.rgb = {200, 40, 40};
+  const testing::SyntheticScene scene = testing::RayCast(
+      {tall}, Eigen::Vector3d(0.25, -0.75, 0.4), Eigen::Vector3d(0.0, 0.0, 0.08), 0.5, 0);
   const std::vector<ContextSegments> result =
       RunFrontEnd(scene.cloud, std::nullopt, CameraIntrinsics{}, ExactDepthParams());
   ASSERT_EQ(result.size(), 1u);

@@ -92,6 +92,19 @@ ClutterViewParams OneView(unsigned seed, int view, ClutterArrangement arrangemen
   return params;
 }
 
+// A view of `seed` drawn as `arrangement`, scored with the shipped front end and with
+// `without` (one rule turned off).
+struct WithAndWithout {
+  ClutterView with, without;
+};
+WithAndWithout ScoreBoth(unsigned seed, int view, ClutterArrangement arrangement,
+                         const recognition::FrontEndParams& without) {
+  const ClutterViewParams params = OneView(seed, view, arrangement);
+  const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
+  return {EvaluateClutterSegmentation(room, params).front(),
+          EvaluateClutterSegmentation(room, params, without).front()};
+}
+
 // Issue 12, cause 3: touching objects. View 5 of seed 5, one of the views the patch convexity
 // was chosen on: two purple prisms turned alike stand side by side, a box against a jar, a bowl
 // behind. The cell-level folds alone glue the two prisms into one segment; cut where 2 cm patches
@@ -132,8 +145,35 @@ TEST(EvaluateClutterSegmentation, StackedPairsSplitAtTheirSidesColourSeam) {
 
   recognition::FrontEndParams no_seams;
   no_seams.segmentation.min_seam_colour_distance = 0.0;
+  no_seams.segmentation.min_ledge_seam_colour_distance = 0.0;
+  no_seams.segmentation.min_seam_facing_change = 0.0;
   const ClutterView before = EvaluateClutterSegmentation(room, params, no_seams).front();
   EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
+}
+
+// Turned stacks: view 18 of seed 5 drawn stacked, one of the views the facing change was chosen
+// on. A tall bottle stands on a blue box; the colour seams leave them one segment, but above the
+// box's top the sides face other ways.
+TEST(EvaluateClutterSegmentation, StacksSplitWhereTheirSidesFaceElsewhere) {
+  recognition::FrontEndParams no_facing;
+  no_facing.segmentation.min_seam_facing_change = 0.0;
+  const auto [view, before] = ScoreBoth(5, 18, ClutterArrangement::kStacked, no_facing);
+  EXPECT_EQ(view.score.glued, 0);
+  EXPECT_EQ(view.score.found, view.score.objects);
+  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
+}
+
+// Hidden slivers: view 23 of seed 5 drawn touching, one of the views the kept-piece colour
+// distance was chosen on. A red can stands behind a blue box that hides most of it; the strip
+// left in view is smaller than merge_below_points, and merged into the box it glues the two.
+// Kept apart by its colour, it is found and nothing is glued.
+TEST(EvaluateClutterSegmentation, AHiddenObjectsSliverKeepsApartByItsColour) {
+  recognition::FrontEndParams merged;
+  merged.segmentation.min_kept_piece_colour_distance = 0.0;
+  const auto [view, before] = ScoreBoth(5, 23, ClutterArrangement::kTouching, merged);
+  EXPECT_EQ(view.score.glued, 0);
+  EXPECT_GT(view.score.found, before.score.found);
+  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued sliver: choose another";
 }
 
 TEST(ClutterViewParams, NamesTheFieldItRejects) {
