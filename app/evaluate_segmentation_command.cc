@@ -101,6 +101,22 @@ struct SceneResult {
   std::string category;
   recognition::SegmentationScore score;
   double ms = 0.0;
+  // Rendered views: the world's object names by ground-truth id - 1; mOSD scenes have none.
+  std::vector<std::string> object_names;
+
+  // How the scene names ground-truth object `id`.
+  std::string ObjectName(int id) const {
+    if (id >= 1 && id <= static_cast<int>(object_names.size())) return object_names[id - 1];
+    return "object " + std::to_string(id);
+  }
+  // Each glued object and the one its segment holds most of, "a+b, c+d".
+  std::string GluedPairs() const {
+    std::string text;
+    for (const auto& [object, other] : score.glued_pairs) {
+      text += (text.empty() ? "" : ", ") + ObjectName(object) + "+" + ObjectName(other);
+    }
+    return text;
+  }
 };
 
 // DIR/NAME.png: the segments over the frame's colours beside the ground truth, one colour an
@@ -190,7 +206,8 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
                               training::ToString(view.arrangement) + ")\nrender it again: " +
                               render);
       const CameraIntrinsics& K = frame.frame.rgb_intrinsics;
-      WriteScenePicture(pictures, {name, training::ToString(view.arrangement), view.score, 0.0},
+      WriteScenePicture(pictures,
+                        {name, training::ToString(view.arrangement), view.score, 0.0, {}},
                         frame.frame.rgb, K.width, K.height, truth, segments);
     };
   }
@@ -199,7 +216,7 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
   std::vector<SceneResult> results;
   for (const training::ClutterView& view : views) {
     results.push_back({"view" + std::to_string(view.index), training::ToString(view.arrangement),
-                       view.score, view.front_end_ms});
+                       view.score, view.front_end_ms, view.object_names});
   }
   return results;
 }
@@ -256,9 +273,11 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     total += scene.score;
     ms += scene.ms;
     if (flags.per_scene) {
-      std::printf("%-18s %7d %5d %8d %5d %5d %4.0f  (%s)\n", scene.name.c_str(),
+      const std::string glued = scene.GluedPairs();
+      std::printf("%-18s %7d %5d %8d %5d %5d %4.0f  (%s)%s%s\n", scene.name.c_str(),
                   scene.score.objects, scene.score.found, scene.score.segments, scene.score.extra,
-                  scene.score.glued, scene.ms, scene.category.c_str());
+                  scene.score.glued, scene.ms, scene.category.c_str(),
+                  glued.empty() ? "" : "  glued: ", glued.c_str());
     }
   }
   std::printf("category           scenes objects found recall precision extra/scene glued\n");
@@ -278,6 +297,10 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
       row["scene"] = scene.name;
       row["category"] = scene.category;
       row["ms"] = scene.ms;
+      row["glued_pairs"] = nlohmann::json::array();
+      for (const auto& [object, other] : scene.score.glued_pairs) {
+        row["glued_pairs"].push_back({scene.ObjectName(object), scene.ObjectName(other)});
+      }
       root["scenes"].push_back(row);
     }
     WriteJsonFile(flags.json, root);
@@ -305,9 +328,12 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
   options->Repeated("--set", &flags->set,
                     "Change one front-end parameter, NAME=VALUE (such as "
                     "segmentation.max_occluded_gap_m=0), to compare settings; repeatable");
-  options->Switch("--per-scene", &flags->per_scene, "Also print one line a scene");
+  options->Switch("--per-scene", &flags->per_scene,
+                  "Also print one line a scene, with its glued objects (each and the object its "
+                  "segment holds most of, by name in rendered views)");
   options->Value("--json", &flags->json,
-                 "Also write the scores per scene and category to this JSON file");
+                 "Also write the scores per scene and category to this JSON file (per scene "
+                 "also glued_pairs)");
   options->Value("--pictures", &flags->pictures,
                  "Also write a picture a scene to this folder (segments over the colours beside "
                  "the ground truth) and, for rendered views, the world file with the `cogrec "

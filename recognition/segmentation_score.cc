@@ -42,7 +42,8 @@ SegmentationScore ScoreSegmentation(const std::vector<int>& object_of_pixel,
   SegmentationScore score;
   for (const auto& [object, size] : object_size) score.objects += counted(object);
   score.segments = static_cast<int>(segments.size());
-  std::set<int> found, glued;
+  std::set<int> found;
+  std::map<int, std::pair<int, int>> glued;  // object -> (other, its pixels in the segment)
   const int n = static_cast<int>(object_of_pixel.size());
   for (const std::vector<int>& segment : segments) {
     std::map<int, int> common;
@@ -61,7 +62,9 @@ SegmentationScore ScoreSegmentation(const std::vector<int>& object_of_pixel,
       // Glued: the segment holds a good part of this object and a good part of it is another's.
       if (counted(object) && 4 * k >= object_size[object]) {
         for (const auto& [other, m] : common) {
-          if (other != object && 4 * m >= static_cast<int>(segment.size())) glued.insert(object);
+          if (other == object || 4 * m < static_cast<int>(segment.size())) continue;
+          auto [it, added] = glued.emplace(object, std::pair(other, m));
+          if (!added && m > it->second.second) it->second = {other, m};
         }
       }
     }
@@ -70,6 +73,7 @@ SegmentationScore ScoreSegmentation(const std::vector<int>& object_of_pixel,
   }
   score.found = static_cast<int>(found.size());
   score.glued = static_cast<int>(glued.size());
+  for (const auto& [object, other] : glued) score.glued_pairs.emplace_back(object, other.first);
   return score;
 }
 

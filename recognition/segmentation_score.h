@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cogrec::recognition {
@@ -17,6 +18,9 @@ struct SegmentationScore {
   // Objects of which one segment holds >= 25 % of the pixels while >= 25 % of that segment is
   // another object's: the "glued" failure, counted once an object.
   int glued = 0;
+  // Per glued object, (its id, the id of the other object its segment holds most of), by id;
+  // for one scene only (operator+= leaves it out, as the ids are the scene's).
+  std::vector<std::pair<int, int>> glued_pairs;
 
   double Recall() const { return objects > 0 ? static_cast<double>(found) / objects : 1.0; }
   double Precision() const {

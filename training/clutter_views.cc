@@ -312,6 +312,9 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
     view.tilt_rad = tilt;
     view.score = recognition::ScoreSegmentation(truth, segments, score_params);
     view.front_end_ms = front_end_ms;
+    for (const sim::ObjectConfig& object : scene.world.objects) {
+      view.object_names.push_back(object.name);
+    }
     if (sink) sink(scene, view, frame, truth, segments);
     views.push_back(view);
   }

@@ -58,6 +58,8 @@ struct ClutterView {
   double pan_rad = 0.0, tilt_rad = 0.0;
   recognition::SegmentationScore score;
   double front_end_ms = 0.0;  // contexts, octree and segmentation of the view's frame
+  // The world's object names; the ground truth's object id k is object_names[k - 1].
+  std::vector<std::string> object_names;
 };
 
 // One randomized view: its world and where the robot looks from.

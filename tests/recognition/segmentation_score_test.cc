@@ -27,6 +27,20 @@ TEST(ScoreSegmentation, OneSegmentOverTwoObjectsFindsNeitherAndGluesBoth) {
   const SegmentationScore score = ScoreSegmentation(kTruth, {{0, 1, 2, 3, 4, 5, 6, 7, 8}});
   EXPECT_EQ(score.found, 0);  // IoU 4 / 9 each
   EXPECT_EQ(score.glued, 2);
+  const std::vector<std::pair<int, int>> pairs = {{1, 2}, {2, 1}};
+  EXPECT_EQ(score.glued_pairs, pairs);
+}
+
+TEST(ScoreSegmentation, AGluedObjectIsPairedWithTheObjectItsSegmentHoldsMostOf) {
+  // Object 3 on 8..15: one segment holds all of object 1, 3 pixels of object 2 and 6 of object 3.
+  const std::vector<int> truth = {1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3};
+  const SegmentationScore score =
+      ScoreSegmentation(truth, {{0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 11, 12, 13}});
+  ASSERT_FALSE(score.glued_pairs.empty());
+  EXPECT_EQ(score.glued_pairs.front(), std::pair(1, 3));
+  SegmentationScore total;
+  total += score;
+  EXPECT_TRUE(total.glued_pairs.empty()) << "ids are one scene's";
 }
 
 TEST(ScoreSegmentation, SmallObjectsAreNotAskedFor) {
