@@ -61,8 +61,6 @@ std::map<std::string, double*> SettableParams(recognition::FrontEndParams* p) {
           {"segmentation.min_seam_facing_change", &p->segmentation.min_seam_facing_change},
           {"segmentation.min_kept_piece_colour_distance",
            &p->segmentation.min_kept_piece_colour_distance},
-          {"segmentation.min_seam_facing_concentration",
-           &p->segmentation.min_seam_facing_concentration},
           {"segmentation.convexity_patch_m", &p->segmentation.convexity_patch_m},
           {"segmentation.max_patch_concave_angle_rad",
            &p->segmentation.max_patch_concave_angle_rad},

@@ -282,13 +282,10 @@ void MergeSmallPieces(const Octree& octree, const SegmentationParams& params,
       }
       if (best < 0 || keeps_apart(s, best)) continue;
       sets->Join(s, best);
-      if (!chroma.empty()) {
-        const int root = sets->Find(s);
-        const Eigen::Vector3d sum = chroma[s] + chroma[best];
-        const int total = points[s] + points[best];
-        chroma[root] = sum;
-        points[root] = total;
-      }
+      // The joined root's points and colour, for the gate's later pieces.
+      const int root = sets->Find(s);
+      points[root] = points[s] + points[best];
+      if (!chroma.empty()) chroma[root] = (chroma[s] + chroma[best]).eval();
       merged = true;
     }
     if (merged) points = PointsPerRoot(octree, sets);
@@ -434,7 +431,7 @@ std::vector<SideLayer> SideLayers(const Octree& octree, const std::vector<int>& 
                                   int layers) {
   // Two horizontal axes to measure azimuths against.
   const Eigen::Vector3f up = octree.up_C();
-  Eigen::Vector3f x = up.unitOrthogonal();
+  const Eigen::Vector3f x = up.unitOrthogonal();
   const Eigen::Vector3f y = up.cross(x);
   std::vector<SideLayer> side(layers);
   for (int c : cells) {
@@ -453,20 +450,12 @@ std::vector<SideLayer> SideLayers(const Octree& octree, const std::vector<int>& 
                         std::min(b[2], double(cell.key[1])), std::max(b[3], double(cell.key[1])));
     const double azimuth = std::atan2(cell.normal_C.dot(y), cell.normal_C.dot(x));
     const double at = (azimuth + M_PI) / (2.0 * M_PI) * kFacingBins;
-    const int k = static_cast<int>(std::floor(at));
+    const int k = static_cast<int>(at);  // 0 .. kFacingBins: at >= 0
     const double w = at - k;
-    layer.facing[((k % kFacingBins) + kFacingBins) % kFacingBins] += (1.0 - w) * cell.point_count;
-    layer.facing[(((k + 1) % kFacingBins) + kFacingBins) % kFacingBins] += w * cell.point_count;
+    layer.facing[k % kFacingBins] += (1.0 - w) * cell.point_count;
+    layer.facing[(k + 1) % kFacingBins] += w * cell.point_count;
   }
   return side;
-}
-
-// Simpson's index of a band's facing histogram: about 0.5 for one flat face, 0.25 for two,
-// 0.15 for a cylinder's front half.
-double FacingConcentration(const SideBand& band) {
-  double sum = 0.0;
-  for (double f : band.facing) sum += f * f;
-  return sum;
 }
 
 // Whether the band above stands within the band below's outline, give or take `margin` cells: an
@@ -491,9 +480,7 @@ double SeamStrength(const SideBand& below, const SideBand& above,
   double strength = 0.0;
   if (params.min_seam_colour_distance > 0.0) strength = colour / params.min_seam_colour_distance;
   if (on_ledge) strength = std::max(strength, colour / params.min_ledge_seam_colour_distance);
-  if (params.min_seam_facing_change > 0.0 && Supported(below, above, min_step_cells) &&
-      FacingConcentration(below) >= params.min_seam_facing_concentration &&
-      FacingConcentration(above) >= params.min_seam_facing_concentration) {
+  if (params.min_seam_facing_change > 0.0 && Supported(below, above, min_step_cells)) {
     // Total variation between the directions the sides face: a box set turned on another.
     double change = 0.0;
     for (int k = 0; k < kFacingBins; ++k) change += std::abs(above.facing[k] - below.facing[k]);
@@ -541,7 +528,7 @@ std::optional<int> SeamLayer(const Octree& octree, const SegmentationParams& par
 // Cuts each segment at its strongest horizontal seam (SeamStrength: the sides change colour, or
 // the directions they face, where the outline steps).
 void SplitAtSeams(const Octree& octree, const SegmentationParams& params,
-                        const std::vector<int>& points, DisjointSets* sets) {
+                  const std::vector<int>& points, DisjointSets* sets) {
   const int n = octree.cell_count();
   const int band = std::max(
       1, static_cast<int>(std::lround(params.seam_band_m / octree.params().cell_size_m)));

@@ -98,10 +98,6 @@ struct SegmentationParams {
   // 0.15 and 0.2 found a few more rendered objects for more extra segments on mOSD, 0.3 and up
   // fewer; without the outline test touching and apart objects were cut too.
   double min_seam_facing_change = 0.25;
-  // ... between bands whose sides face few directions: Simpson's index of the facing histogram
-  // at least this; 0 = no such test. 0.25 lost most of the facing rule's stacks, 0.2 changed
-  // nothing: off.
-  double min_seam_facing_concentration = 0.0;
   // Segments with fewer points than this merge into the segment they touch most...
   int merge_below_points = 600;
   // ... unless they hold min_segment_points and their mean chromaticity (times 255, as the seam's)

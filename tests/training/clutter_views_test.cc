@@ -101,8 +101,8 @@ WithAndWithout ScoreBoth(unsigned seed, int view, ClutterArrangement arrangement
                          const recognition::FrontEndParams& without) {
   const ClutterViewParams params = OneView(seed, view, arrangement);
   const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
-  return {EvaluateClutterSegmentation(room, params).front(),
-          EvaluateClutterSegmentation(room, params, without).front()};
+  return {EvaluateClutterSegmentation(room, params).at(0),
+          EvaluateClutterSegmentation(room, params, without).at(0)};
 }
 
 // Issue 12, cause 3: touching objects. View 5 of seed 5, one of the views the patch convexity
@@ -132,22 +132,21 @@ TEST(EvaluateClutterSegmentation, TouchingPairsSplitWherePatchesMeetConcavely) {
 // between them, and without the colour seam they are one segment; cut at the seam, every object
 // is found and none is glued.
 TEST(EvaluateClutterSegmentation, StackedPairsSplitAtTheirSidesColourSeam) {
-  const ClutterViewParams params = OneView(5, 9, ClutterArrangement::kStacked);
-  const sim::WorldConfig room = sim::LoadWorldConfig(kRoom);
-  const ClutterView view = EvaluateClutterSegmentation(room, params).front();
   int stacked = 0;
   ClutterScene scene;
-  RenderClutterView(ClutterGenerator(room, params), 9, sim::TestBenchOptions{}, &scene);
+  RenderClutterView(ClutterGenerator(sim::LoadWorldConfig(kRoom),
+                                     OneView(5, 9, ClutterArrangement::kStacked)),
+                    9, sim::TestBenchOptions{}, &scene);
   for (const sim::ObjectConfig& object : scene.world.objects) stacked += object.placement.Stacked();
   EXPECT_GE(stacked, 1);
-  EXPECT_EQ(view.score.glued, 0);
-  EXPECT_EQ(view.score.found, view.score.objects);
 
   recognition::FrontEndParams no_seams;
   no_seams.segmentation.min_seam_colour_distance = 0.0;
   no_seams.segmentation.min_ledge_seam_colour_distance = 0.0;
   no_seams.segmentation.min_seam_facing_change = 0.0;
-  const ClutterView before = EvaluateClutterSegmentation(room, params, no_seams).front();
+  const auto [view, before] = ScoreBoth(5, 9, ClutterArrangement::kStacked, no_seams);
+  EXPECT_EQ(view.score.glued, 0);
+  EXPECT_EQ(view.score.found, view.score.objects);
   EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
 }
 
