@@ -58,6 +58,8 @@ std::map<std::string, double*> SettableParams(recognition::FrontEndParams* p) {
           {"segmentation.min_ledge_seam_colour_distance",
            &p->segmentation.min_ledge_seam_colour_distance},
           {"segmentation.min_seam_ledge_points", &p->segmentation.min_seam_ledge_points},
+          {"segmentation.min_stepped_seam_colour_distance",
+           &p->segmentation.min_stepped_seam_colour_distance},
           {"segmentation.min_seam_facing_change", &p->segmentation.min_seam_facing_change},
           {"segmentation.min_kept_piece_colour_distance",
            &p->segmentation.min_kept_piece_colour_distance},

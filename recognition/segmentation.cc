@@ -467,18 +467,38 @@ bool Supported(const SideBand& below, const SideBand& above, double margin) {
          above.outline[3] <= below.outline[3] + margin;
 }
 
+// Whether the middle of the band above's outline lies within the band below's outline: an object
+// centred on a support, wider or narrower, not the part of one that rises beside or behind
+// another.
+bool Centred(const SideBand& below, const SideBand& above) {
+  const double x = 0.5 * (above.outline[0] + above.outline[1]);
+  const double y = 0.5 * (above.outline[2] + above.outline[3]);
+  return x >= below.outline[0] && x <= below.outline[1] && y >= below.outline[2] &&
+         y <= below.outline[3];
+}
+
 // How strongly a seam between bands `below` and `above` shows one object standing on another,
 // as a multiple of what a cut needs (>= 1: cut), or 0 when their outlines do not step.
 double SeamStrength(const SideBand& below, const SideBand& above,
                     const SegmentationParams& params, double min_step_cells) {
-  if ((above.outline - below.outline).cwiseAbs().maxCoeff() < min_step_cells) return 0.0;
+  const double step = (above.outline - below.outline).cwiseAbs().maxCoeff();
+  if (step < min_step_cells) return 0.0;
   const double colour = (above.colour - below.colour).norm();
   // A top facing up just below the seam, with sides rising above it, is a support: a smaller
   // colour change suffices there.
   const bool on_ledge = params.min_ledge_seam_colour_distance > 0.0 &&
                         below.top_points >= params.min_seam_ledge_points;
   double strength = 0.0;
-  if (params.min_seam_colour_distance > 0.0) strength = colour / params.min_seam_colour_distance;
+  if (params.min_seam_colour_distance > 0.0) {
+    double needed = params.min_seam_colour_distance;
+    // The wider the step under a centred band, the surer the stack: the colour change needed
+    // falls with the step, down to min_stepped_seam_colour_distance.
+    if (params.min_stepped_seam_colour_distance > 0.0 && Centred(below, above)) {
+      needed = std::clamp(needed * min_step_cells / step, params.min_stepped_seam_colour_distance,
+                          needed);
+    }
+    strength = colour / needed;
+  }
   if (on_ledge) strength = std::max(strength, colour / params.min_ledge_seam_colour_distance);
   if (params.min_seam_facing_change > 0.0 && Supported(below, above, min_step_cells)) {
     // Total variation between the directions the sides face: a box set turned on another.
@@ -600,6 +620,9 @@ bool SegmentationParams::IsValid(std::string* error) const {
     return fail("min_ledge_seam_colour_distance: must be 0 (off) or more");
   }
   if (!(min_seam_ledge_points >= 0.0)) return fail("min_seam_ledge_points: must be 0 or more");
+  if (!(min_stepped_seam_colour_distance >= 0.0)) {
+    return fail("min_stepped_seam_colour_distance: must be 0 (off) or more");
+  }
   if (!(min_kept_piece_colour_distance >= 0.0)) {
     return fail("min_kept_piece_colour_distance: must be 0 (off) or more");
   }

@@ -91,6 +91,14 @@ struct SegmentationParams {
   // "Turned and same-colour stacks").
   double min_ledge_seam_colour_distance = 25.0;
   double min_seam_ledge_points = 50.0;
+  // Where the middle of the band above lies within the band below's outline, the colour distance
+  // needed falls in proportion to the outline's step, from min_seam_colour_distance at a step of
+  // min_seam_outline_step_m down to this: a wide object on a narrow one, or a narrow on a wide,
+  // of close colours; 0 = off. Without the centring test a real box's top, rising above the box
+  // before it, was cut off. Chosen on the tuning seeds 3 and 5 (30 stacked, touching and apart
+  // views each) and all 53 mOSD scenes: 25, 30 and 35 found as many stacked objects (+10 and
+  // +4), 35 fewer extra mOSD segments (docs/recognition.md, "Stepped seams").
+  double min_stepped_seam_colour_distance = 35.0;
   // ... or where the directions its sides face change by this much (total variation between the
   // bands' histograms of side-normal azimuths, 0..1: a box turned on another of its colour) while
   // the band above stands within the outline of the band below, give or take

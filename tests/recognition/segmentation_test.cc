@@ -192,6 +192,24 @@ TEST(StackedBoxes, ATallBoxStaysWholeUnderTheFacingRule) {
   EXPECT_EQ(result[0].segments.size(), 1u);
 }
 
+// A wide box centred on a narrow one, the two of close colours (chromaticity 44 apart, under
+// min_seam_colour_distance): the outline steps by 4 cm a side where one stands on the other,
+// and the colour needed falls with that step.
+TEST(StackedBoxes, AWideBoxOnANarrowOneOfACloseColourSplitsWhereTheOutlineSteps) {
+  const std::vector<testing::RayCastBox> boxes = {
+      testing::AxisBox({-0.03, -0.04, 0.0}, {0.03, 0.04, 0.08}, {200, 40, 40}),
+      testing::AxisBox({-0.07, -0.04, 0.08}, {0.07, 0.04, 0.16}, {200, 90, 40}),
+  };
+  const testing::SyntheticScene scene = testing::RayCast(
+      boxes, Eigen::Vector3d(0.0, -0.8, 0.5), Eigen::Vector3d(0.0, 0.0, 0.08), 0.5, 0);
+  FrontEndParams params = ExactDepthParams();
+  ASSERT_GT(params.segmentation.min_stepped_seam_colour_distance, 0.0);
+  ExpectBoxesSplit(scene, params, true);
+
+  params.segmentation.min_stepped_seam_colour_distance = 0.0;
+  ExpectBoxesSplit(scene, params, false, "the stack no longer needs the stepped seam");
+}
+
 // A long low box seen behind a nearer pole that cuts it in two, or two boxes of different heights
 // side by side behind it; eye in front of the pole, looking down at 37 degrees.
 testing::SyntheticScene BehindAPole(const std::vector<testing::RayCastBox>& behind) {

@@ -105,6 +105,16 @@ WithAndWithout ScoreBoth(unsigned seed, int view, ClutterArrangement arrangement
           EvaluateClutterSegmentation(room, params, without).at(0)};
 }
 
+// A stacked view in which the shipped parameters find every object and glue none, while
+// `without` the rule under test glues at least one.
+void ExpectStackSplitOnlyWithTheRule(unsigned seed, int view_index,
+                                     const recognition::FrontEndParams& without) {
+  const auto [view, before] = ScoreBoth(seed, view_index, ClutterArrangement::kStacked, without);
+  EXPECT_EQ(view.score.glued, 0);
+  EXPECT_EQ(view.score.found, view.score.objects);
+  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
+}
+
 // Issue 12, cause 3: touching objects. View 5 of seed 5, one of the views the patch convexity
 // was chosen on: two purple prisms turned alike stand side by side, a box against a jar, a bowl
 // behind. The cell-level folds alone glue the two prisms into one segment; cut where 2 cm patches
@@ -156,10 +166,17 @@ TEST(EvaluateClutterSegmentation, StackedPairsSplitAtTheirSidesColourSeam) {
 TEST(EvaluateClutterSegmentation, StacksSplitWhereTheirSidesFaceElsewhere) {
   recognition::FrontEndParams no_facing;
   no_facing.segmentation.min_seam_facing_change = 0.0;
-  const auto [view, before] = ScoreBoth(5, 18, ClutterArrangement::kStacked, no_facing);
-  EXPECT_EQ(view.score.glued, 0);
-  EXPECT_EQ(view.score.found, view.score.objects);
-  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
+  ExpectStackSplitOnlyWithTheRule(5, 18, no_facing);
+}
+
+// Stepped stacks of close colours: view 59 of seed 5 drawn stacked, one of the views the stepped
+// seam colour distance was chosen on. A yellow cup and a red can stand one on the other; their
+// sides differ in colour by less than min_seam_colour_distance, but the outline steps by more
+// than a centimetre under the centred upper object.
+TEST(EvaluateClutterSegmentation, StacksOfCloseColoursSplitWhereTheOutlineStepsWide) {
+  recognition::FrontEndParams unstepped;
+  unstepped.segmentation.min_stepped_seam_colour_distance = 0.0;
+  ExpectStackSplitOnlyWithTheRule(5, 59, unstepped);
 }
 
 // Hidden slivers: view 23 of seed 5 drawn touching, one of the views the kept-piece colour
