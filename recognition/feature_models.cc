@@ -296,14 +296,22 @@ std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeat
   const std::vector<int> counts =
       SiftVoteCounts(SiftVotes(models, nearest), measured.keypoints_uv, n_objects);
 
+  // Which objects the voting descriptors vote for, under the rates given that a descriptor votes;
+  // whether a descriptor votes at all, weighed by kSiftVoteOrNoneWeight: how many find a match
+  // depends on the view (range, blur, light) as much as on the object.
+  int voting = 0;
+  for (std::size_t j = 0; j < n_objects; ++j) voting += counts[j];
   std::vector<double> log_likelihood(n_objects, 0.0);
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n_objects; ++i) {
     const std::vector<double>& rates = models.objects[i].sift.vote_rates;
     if (rates.empty()) continue;
-    for (std::size_t j = 0; j <= n_objects; ++j) {
-      if (counts[j] > 0) log_likelihood[i] += counts[j] * std::log(rates[j]);
+    const double log_voting = std::log(1.0 - rates[n_objects]);
+    for (std::size_t j = 0; j < n_objects; ++j) {
+      if (counts[j] > 0) log_likelihood[i] += counts[j] * (std::log(rates[j]) - log_voting);
     }
+    log_likelihood[i] += kSiftVoteOrNoneWeight * (voting * log_voting +
+                                                  counts[n_objects] * std::log(rates[n_objects]));
     best = std::max(best, log_likelihood[i]);
   }
   for (std::size_t i = 0; i < n_objects; ++i) {

@@ -124,8 +124,13 @@ std::vector<int> SiftVoteCounts(std::span<const int> votes,
 
 // P(M_SIFT | c = o_i) of every object i of the set, in its order. Each measured descriptor is
 // matched against every bank (cv::BFMatcher, L2) and votes (SiftVotes()); the votes are taken as
-// independent draws from the object's vote_rates, so that
-//   log P(votes | o_i) = sum_j votes_j log vote_rates_i[j] + none log vote_rates_i[none].
+// independent draws from the object's vote_rates r_i, the part that says whether a descriptor
+// votes at all weighed by w = kSiftVoteOrNoneWeight:
+//   log P(votes | o_i) = sum_j votes_j log (r_ij / (1 - r_i,none))
+//                        + w (voting log (1 - r_i,none) + none log r_i,none).
+// How many descriptors find a match depends on the view (range, blur, light) as much as on the
+// object: at full weight (w = 1, the plain product of the rates) the descriptors of a far cup that
+// matched nothing favoured the objects whose own descriptors often match nothing (the boxes).
 // A descriptor that the object's own bank does not hold (a side never seen in training, print
 // that another object shares) is then weak evidence against it, in proportion to how often the
 // object's own descriptors vote elsewhere. The likelihoods are scaled so that the most likely
@@ -133,6 +138,13 @@ std::vector<int> SiftVoteCounts(std::span<const int> votes,
 // measured or fewer than two objects have a bank, and for an object without vote rates. Does
 // not validate the set.
 std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured);
+
+// w above. Chosen on 300 trials of the occlusion study drawn from seed 2 (proposed planner; the
+// cup found in 243 at w = 1, 259 at 0.5, 272 at 0) with the single-object views: at 0 one of the
+// 88 held-out views (a purple prism whose print the red can shares) fell to posterior 0.87,
+// under the 0.9 every such view must reach; 0.5 keeps them all (docs/recognition.md, "SIFT votes
+// for none").
+inline constexpr double kSiftVoteOrNoneWeight = 0.5;
 
 // P(M_k | c = o_i) of every feature k under every object model i, objects in the set's order:
 // GaussianModel and ColourModel per object, SiftLikelihoods() over the set. Throws InputError

@@ -470,6 +470,22 @@ TEST(FeatureModelsTest, SiftDescriptorsSharedByTwoObjectsVoteForNeither) {
   EXPECT_EQ(fused.per_feature[kSiftFeatureRow], l);
 }
 
+// The first n of `features`' descriptors at n different keypoint positions (each votes once).
+SiftFeatures AtDistinctKeypoints(const SiftFeatures& features, int n) {
+  SiftFeatures out;
+  out.descriptors.resize(n, 128);
+  for (int d = 0; d < features.count() && out.count() < n; ++d) {
+    if (std::find(out.keypoints_uv.begin(), out.keypoints_uv.end(), features.keypoints_uv[d]) !=
+        out.keypoints_uv.end()) {
+      continue;
+    }
+    out.descriptors.row(out.count()) = features.descriptors.row(d);
+    out.keypoints_uv.push_back(features.keypoints_uv[d]);
+  }
+  out.descriptors.conservativeResize(out.count(), 128);
+  return out;
+}
+
 // A vote for a rival is evidence against an object in proportion to how often the object's own
 // descriptors vote for that rival: print that two objects share costs little.
 TEST(FeatureModelsTest, AVoteForARivalCostsWhatTheVoteRatesSay) {
@@ -478,26 +494,51 @@ TEST(FeatureModelsTest, AVoteForARivalCostsWhatTheVoteRatesSay) {
   const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
   ObjectModelSet models = WithVoteRates(
       {{SiftOnlyModel("left", left.descriptors), SiftOnlyModel("right", right.descriptors)}});
-  // Right's descriptors vote for left at 0.4: each vote for left is 0.4 / 0.5 as likely under it.
+  // Right's descriptors that vote vote for left at 0.4 / 0.9, left's own at 0.5 / 0.6; and right's
+  // vote at 0.9, left's at 0.6: each vote for left is (0.4 / 0.9) / (0.5 / 0.6) (0.9 / 0.6)^w as
+  // likely under right as under left.
   models.objects[1].sift.vote_rates = {0.4, 0.5, 0.1};
   // Five of left's descriptors at five keypoint positions: five votes for left.
-  SiftFeatures five;
-  five.descriptors.resize(5, 128);
-  for (int d = 0; d < left.count() && five.count() < 5; ++d) {
-    if (std::find(five.keypoints_uv.begin(), five.keypoints_uv.end(), left.keypoints_uv[d]) !=
-        five.keypoints_uv.end()) {
-      continue;
-    }
-    five.descriptors.row(five.count()) = left.descriptors.row(d);
-    five.keypoints_uv.push_back(left.keypoints_uv[d]);
-  }
+  const SiftFeatures five = AtDistinctKeypoints(left, 5);
   ASSERT_EQ(five.count(), 5);
   const std::vector<double> l = SiftLikelihoods(models, five);
   EXPECT_DOUBLE_EQ(l[0], 1.0);
-  EXPECT_NEAR(l[1], std::pow(0.8, 5), 1e-12);
-  // With the default rates (0.1 / 0.5 per vote) the same votes put right at the floor.
+  EXPECT_NEAR(l[1], std::pow((0.4 / 0.9) / (0.5 / 0.6) * std::pow(0.9 / 0.6, kSiftVoteOrNoneWeight), 5),
+              1e-12);
+  // With the default rates ((0.1 / 0.6) / (0.5 / 0.6) per vote) the same votes put right at the
+  // floor.
   EXPECT_DOUBLE_EQ(SiftLikelihoods(WithVoteRates(models), five)[0], 1.0);
   EXPECT_DOUBLE_EQ(SiftLikelihoods(WithVoteRates(models), five)[1], kLikelihoodFloor);
+}
+
+// Descriptors that vote for no object are weak evidence: as much as the objects' training views
+// matched nothing, at kSiftVoteOrNoneWeight (a far, small view finds fewer matches than training
+// did).
+TEST(FeatureModelsTest, DescriptorsThatVoteForNoObjectAreWeakEvidence) {
+  const OrganizedCloud image = TexturedImage();
+  const SiftFeatures left = ComputeSiftFeatures(image, RectanglePixels(20, 70, 30, 80));
+  const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
+  // Left's descriptors, which two banks share, vote for none.
+  ObjectModelSet models = WithVoteRates({{SiftOnlyModel("left", left.descriptors),
+                                          SiftOnlyModel("left_copy", left.descriptors),
+                                          SiftOnlyModel("right", right.descriptors)}});
+  // The two lefts' training views matched nothing at 0.8, right's at 0.1.
+  models.objects[0].sift.vote_rates = {0.1, 0.05, 0.05, 0.8};
+  models.objects[1].sift.vote_rates = {0.05, 0.1, 0.05, 0.8};
+  models.objects[2].sift.vote_rates = {0.05, 0.05, 0.8, 0.1};
+  // Two of them, at two keypoints: two votes for none.
+  const SiftFeatures two = AtDistinctKeypoints(left, 2);
+  const std::vector<int> counts = SiftVoteCounts(
+      SiftVotes(models, {NearestInBank(two.descriptors, left.descriptors),
+                         NearestInBank(two.descriptors, left.descriptors),
+                         NearestInBank(two.descriptors, right.descriptors)}),
+      two.keypoints_uv, 3);
+  ASSERT_EQ(counts, (std::vector<int>{0, 0, 0, 2}));
+  const std::vector<double> l = SiftLikelihoods(models, two);
+  EXPECT_DOUBLE_EQ(l[0], 1.0);
+  EXPECT_DOUBLE_EQ(l[1], 1.0);
+  // (0.1 / 0.8)^(2 w): 0.125 at w = 0.5, where the plain product of the rates gave 0.016.
+  EXPECT_NEAR(l[2], std::pow(0.1 / 0.8, 2 * kSiftVoteOrNoneWeight), 1e-12);
 }
 
 // A model centred on measured geometric features, with 1 cm / 10 % sigmas.
