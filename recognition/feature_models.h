@@ -140,7 +140,8 @@ std::vector<int> SiftVoteCounts(std::span<const int> votes,
 std::vector<double> SiftLikelihoods(const ObjectModelSet& models, const SiftFeatures& measured);
 
 // w above. Chosen on 300 trials of the occlusion study drawn from seed 2 (proposed planner; the
-// cup found in 243 at w = 1, 259 at 0.5, 272 at 0) with the single-object views: at 0 one of the
+// cup found in 243 at w = 1, 259 at 0.5, 272 at 0, with stop 23's detection table; 245 at 0.5
+// with the table regenerated) with the single-object views: at 0 one of the
 // 88 held-out views (a purple prism whose print the red can shares) fell to posterior 0.87,
 // under the 0.9 every such view must reach; 0.5 keeps them all (docs/recognition.md, "SIFT votes
 // for none").
