@@ -494,9 +494,9 @@ TEST(FeatureModelsTest, AVoteForARivalCostsWhatTheVoteRatesSay) {
   const SiftFeatures right = ComputeSiftFeatures(image, RectanglePixels(100, 150, 30, 80));
   ObjectModelSet models = WithVoteRates(
       {{SiftOnlyModel("left", left.descriptors), SiftOnlyModel("right", right.descriptors)}});
-  // Right's descriptors that vote vote for left at 0.4 / 0.9, left's own at 0.5 / 0.6; and right's
-  // vote at 0.9, left's at 0.6: each vote for left is (0.4 / 0.9) / (0.5 / 0.6) (0.9 / 0.6)^w as
-  // likely under right as under left.
+  // Of right's descriptors that vote at all, 0.4 / 0.9 vote for left; of left's, 0.5 / 0.6. Right's
+  // vote at all at 0.9, left's at 0.6. So each vote for left is (0.4 / 0.9) / (0.5 / 0.6)
+  // (0.9 / 0.6)^w as likely under right as under left.
   models.objects[1].sift.vote_rates = {0.4, 0.5, 0.1};
   // Five of left's descriptors at five keypoint positions: five votes for left.
   const SiftFeatures five = AtDistinctKeypoints(left, 5);

@@ -154,10 +154,7 @@ TEST(EvaluateClutterSegmentation, StackedPairsSplitAtTheirSidesColourSeam) {
   no_seams.segmentation.min_seam_colour_distance = 0.0;
   no_seams.segmentation.min_ledge_seam_colour_distance = 0.0;
   no_seams.segmentation.min_seam_facing_change = 0.0;
-  const auto [view, before] = ScoreBoth(5, 9, ClutterArrangement::kStacked, no_seams);
-  EXPECT_EQ(view.score.glued, 0);
-  EXPECT_EQ(view.score.found, view.score.objects);
-  EXPECT_GE(before.score.glued, 1) << "the view no longer shows the glued stack: choose another";
+  ExpectStackSplitOnlyWithTheRule(5, 9, no_seams);
 }
 
 // Turned stacks: view 18 of seed 5 drawn stacked, one of the views the facing change was chosen
