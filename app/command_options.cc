@@ -36,6 +36,12 @@ CommandOptions::Option& CommandOptions::Option::InRange(double min, double max) 
   return *this;
 }
 
+CommandOptions::Option& CommandOptions::Option::OneOf(const std::vector<std::string>& choices) {
+  // --help shows the choices as CLI11 lists them: TEXT:{a,b,c}.
+  cli_->check(CLI::IsMember(choices));
+  return *this;
+}
+
 CommandOptions::Option& CommandOptions::Option::Sets(std::string field) {
   fields_.push_back(std::move(field));
   return *this;

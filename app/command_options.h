@@ -39,6 +39,8 @@ class CommandOptions {
     Option& AtLeast(double min);
     // Every value must be in [min, max].
     Option& InRange(double min, double max);
+    // The value must be one of `choices` (checked while parsing, before any file is read).
+    Option& OneOf(const std::vector<std::string>& choices);
     // The params field this flag sets, as that struct's IsValid message names it
     // ("TrainingParams.distances_m"): CheckParams reports its errors under the flag.
     Option& Sets(std::string field);

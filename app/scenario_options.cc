@@ -1,6 +1,7 @@
 #include "app/scenario_options.h"
 
 #include "errand/scenario.h"
+#include "search/search_params.h"
 
 namespace cogrec::app {
 
@@ -14,9 +15,9 @@ void DeclareScenarioRunOptions(CommandOptions* options, ScenarioRunFlags* flags)
   flags->run.models_path = errand::DefaultObjectModelsPath();
   options->Value("scenario", &flags->scenario, "Scenario file, e.g. scenarios/paper_case_study.yaml")
       .Required();
-  options->Value("--planner", &flags->run.planner,
-                 "Next-best-pose planner instead of the scenario's: proposed, random, nearest, "
-                 "coverage or occlusion_blind");
+  options
+      ->Value("--planner", &flags->run.planner, "Next-best-pose planner instead of the scenario's")
+      .OneOf(search::PlannerNames());
   options->Value("--seed", &flags->run.seed,
                  "Seed for physics placement, sensor noise and the random planner; default: the "
                  "scenario's");

@@ -1,5 +1,6 @@
 #include "recognition/cloud_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -7,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -27,34 +29,105 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
   return nullptr;
 }
 
-// Checks the PCD header before PCL reads the file: PCL 1.13's reader crashes on a file without
-// one (an empty file, a binary one).
+// At most 20 characters of a header word, bytes that are not printable ASCII as '?', for a message.
+std::string Shown(const std::string& word) {
+  std::string shown = word.substr(0, 20);
+  for (char& c : shown) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return shown;
+}
+
+// A header value that must be a whole number in [lo, hi]; InputError naming the key otherwise.
+long HeaderInteger(const std::string& path, const std::string& key, const std::string& word,
+                   long lo, long hi) {
+  long value = 0;
+  std::size_t used = 0;
+  try {
+    value = std::stol(word, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != word.size() || value < lo || value > hi) {
+    throw InputError(path + ": its header's " + key + " value '" + Shown(word) +
+                     "' is not a whole number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return value;
+}
+
+// Checks the PCD header (v0.7, as PCL writes it) before PCL reads the file: PCL 1.13's reader
+// crashes on a file without one (an empty file, a binary one) and on headers whose lines repeat,
+// come out of order or hold values of the wrong kind (found by fuzz/pcd_reader_fuzz). Every key
+// at most once, FIELDS before SIZE, TYPE and COUNT, each of those with one value a field, sizes
+// 1, 2, 4 or 8, types I, U or F, POINTS = WIDTH x HEIGHT, DATA ascii, binary or
+// binary_compressed; nothing else but comments.
 void CheckPcdHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::map<std::string, std::size_t> entries;  // header key -> how many values follow it
+  std::map<std::string, std::vector<std::string>> entries;  // header key -> its values
   std::string line;
-  for (int k = 0; k < 64 && std::getline(in, line); ++k) {
+  for (int k = 0; k < 64 && !entries.count("DATA") && std::getline(in, line); ++k) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream words(line);
     std::string key;
     words >> key;
-    std::size_t values = 0;
-    for (std::string value; words >> value;) ++values;
-    entries[key] = values;
-    if (key == "DATA") break;
+    static const char* const kKeys[] = {"VERSION", "FIELDS", "SIZE",   "TYPE", "COUNT",
+                                        "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (std::none_of(std::begin(kKeys), std::end(kKeys),
+                     [&](const char* known) { return key == known; })) {
+      if (entries.empty()) throw InputError(path + ": is empty or not a PCD file (no header)");
+      throw InputError(path + ": its header has an unknown line '" + Shown(key) + "'");
+    }
+    if (entries.count(key)) throw InputError(path + ": its header has two " + key + " lines");
+    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && !entries.count("FIELDS")) {
+      throw InputError(path + ": its header's " + key + " line comes before FIELDS");
+    }
+    std::vector<std::string>& values = entries[key];
+    for (std::string value; words >> value;) values.push_back(value);
   }
   if (entries.empty()) throw InputError(path + ": is empty or not a PCD file (no header)");
   for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS", "DATA"}) {
-    if (!entries.count(key) || entries[key] == 0) {
+    if (!entries.count(key) || entries[key].empty()) {
       throw InputError(path + ": not a PCD file: its header has no " + key + " line");
     }
   }
+  const std::size_t fields = entries["FIELDS"].size();
   for (const char* key : {"SIZE", "TYPE", "COUNT"}) {
-    if (entries.count(key) && entries[key] != entries["FIELDS"]) {
+    if (entries.count(key) && entries[key].size() != fields) {
       throw InputError(path + ": its header's " + key + " line has " +
-                       std::to_string(entries[key]) + " values for " +
-                       std::to_string(entries["FIELDS"]) + " FIELDS");
+                       std::to_string(entries[key].size()) + " values for " +
+                       std::to_string(fields) + " FIELDS");
     }
+  }
+  for (const std::string& size : entries["SIZE"]) {
+    if (size != "1" && size != "2" && size != "4" && size != "8") {
+      throw InputError(path + ": its header's SIZE value '" + Shown(size) +
+                       "' is not 1, 2, 4 or 8");
+    }
+  }
+  for (const std::string& type : entries["TYPE"]) {
+    if (type != "I" && type != "U" && type != "F") {
+      throw InputError(path + ": its header's TYPE value '" + Shown(type) + "' is not I, U or F");
+    }
+  }
+  for (const std::string& count : entries["COUNT"]) HeaderInteger(path, "COUNT", count, 1, 1 << 16);
+  for (const char* key : {"WIDTH", "HEIGHT", "POINTS", "DATA"}) {
+    if (entries[key].size() != 1) {
+      throw InputError(path + ": its header's " + key + " line must hold one value");
+    }
+  }
+  const long width = HeaderInteger(path, "WIDTH", entries["WIDTH"][0], 0, 1 << 20);
+  const long height = HeaderInteger(path, "HEIGHT", entries["HEIGHT"][0], 0, 1 << 20);
+  const long points = HeaderInteger(path, "POINTS", entries["POINTS"][0], 0, 1L << 40);
+  if (points != width * height) {
+    throw InputError(path + ": its header's POINTS " + std::to_string(points) + " is not WIDTH x " +
+                     "HEIGHT = " + std::to_string(width * height));
+  }
+  const std::string& data = entries["DATA"][0];
+  if (data != "ascii" && data != "binary" && data != "binary_compressed") {
+    throw InputError(path + ": its header's DATA '" + Shown(data) +
+                     "' is not ascii, binary or binary_compressed");
   }
 }
 
@@ -200,6 +273,38 @@ CameraIntrinsics FitIntrinsics(const OrganizedCloud& cloud) {
   K.fy = (n * sbv - sb * sv) / (n * sbb - sb * sb);
   K.cy = (sv - K.fy * sb) / n;
   return K;
+}
+
+namespace {
+
+bool Implausible(const Eigen::Vector3f& p) {
+  return p.z() > 0.0f && !(p.allFinite() && p.norm() <= kFarthestReadingM);
+}
+
+}  // namespace
+
+bool HasImplausibleReadings(const OrganizedCloud& cloud) {
+  return std::any_of(cloud.p_C.begin(), cloud.p_C.end(), Implausible);
+}
+
+OrganizedCloud WithoutImplausibleReadings(OrganizedCloud cloud) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (Eigen::Vector3f& p : cloud.p_C) {
+    if (Implausible(p)) p = Eigen::Vector3f(nan, nan, nan);
+  }
+  return cloud;
+}
+
+void CheckCloudLayout(const OrganizedCloud& cloud, const std::string& what) {
+  const std::size_t n = cloud.width > 0 && cloud.height > 0
+                            ? static_cast<std::size_t>(cloud.width) * cloud.height
+                            : 0;
+  if (n == 0 || cloud.p_C.size() != n || cloud.rgb.size() != 3 * n) {
+    throw InputError(what + ": " + std::to_string(cloud.width) + " x " +
+                     std::to_string(cloud.height) + " pixels, but " +
+                     std::to_string(cloud.p_C.size()) + " points and " +
+                     std::to_string(cloud.rgb.size()) + " colour bytes");
+  }
 }
 
 OrganizedCloud CloudFromFrame(const RgbdFrame& frame) {

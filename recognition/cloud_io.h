@@ -25,6 +25,17 @@ struct OrganizedCloud {
   bool IsValid(int i) const { return p_C[i].z() > 0.0f; }
 };
 
+// Readings no depth sensor gives: positive depth with a coordinate that is not finite or a point
+// farther than kFarthestReadingM. Only a file makes them (a PCD holds any float); the recognizer
+// and the front end take them as no reading (fuzz/recognizer_fuzz found 1e30 m readings
+// undefined downstream and a table lost to them).
+inline constexpr float kFarthestReadingM = 100.0f;
+bool HasImplausibleReadings(const OrganizedCloud& cloud);
+// The cloud with those readings set to NaN (no reading).
+OrganizedCloud WithoutImplausibleReadings(OrganizedCloud cloud);
+// InputError unless p_C holds width * height points and rgb 3 bytes each (`what` names the cloud).
+void CheckCloudLayout(const OrganizedCloud& cloud, const std::string& what);
+
 // Loads an organized PCD (ascii, binary or binary_compressed) with float fields x y z and a
 // packed rgb (float) or rgba (uint32) field; other fields (label, normals...) are ignored.
 // Throws InputError with one line naming the file when it is missing or unreadable, not

@@ -74,7 +74,8 @@ class Reader {
   void Keys(const Json& j, const std::string& where,
             std::initializer_list<const char*> keys) const {
     if (!j.is_object()) Fail(where, "must be a mapping");
-    for (const auto& [key, value] : j.items()) {
+    for (const auto& item : j.items()) {
+      const std::string& key = item.key();
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
         Fail(where + "." + key, "unknown key");
       }

@@ -1,6 +1,9 @@
 #include "recognition/front_end.h"
 
+#include <optional>
+
 #include "core/input_error.h"
+#include "recognition/cloud_io.h"
 
 namespace cogrec::recognition {
 
@@ -17,12 +20,17 @@ bool FrontEndParams::IsValid(std::string* error) const {
   return true;
 }
 
-std::vector<ContextSegments> RunFrontEnd(const OrganizedCloud& cloud,
+std::vector<ContextSegments> RunFrontEnd(const OrganizedCloud& input,
                                          const std::optional<RigidTransform>& X_WC,
                                          const std::optional<CameraIntrinsics>& intrinsics,
                                          const FrontEndParams& params) {
   std::string error;
   if (!params.IsValid(&error)) throw InputError("FrontEndParams: " + error);
+  CheckCloudLayout(input, "organized cloud");
+  // As the recognizer does: readings no sensor gives are no reading.
+  std::optional<OrganizedCloud> cleaned;
+  if (HasImplausibleReadings(input)) cleaned = WithoutImplausibleReadings(input);
+  const OrganizedCloud& cloud = cleaned ? *cleaned : input;
   std::vector<ContextSegments> out;
   std::vector<Context> contexts = FindContexts(cloud, X_WC, params.contexts);
   if (contexts.empty()) return out;

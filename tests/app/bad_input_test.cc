@@ -331,7 +331,7 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
        "--shard"},
       {"unknown planner flag", "run scenarios/paper_case_study.yaml --planner psychic --out " +
                                    Out("fl8"),
-       "--planner.*psychic"},
+       "--planner.*psychic", 2},
       {"no subcommand", "", "subcommand", 2},
       // Flags that set a params field: the error names the flag, never the field.
       {"calibrate distance bins not increasing",

@@ -71,6 +71,52 @@ TEST(LoadOrganizedPcd, CloudWithoutColourIsRejected) {
   fs::remove(path);
 }
 
+// A PCD of `header` lines (each ended by a newline) and no data.
+fs::path WriteHeader(const std::string& name, const std::string& header) {
+  const fs::path path = fs::temp_directory_path() / ("cogrec_cloud_io_test_" + name + ".pcd");
+  std::ofstream(path, std::ios::binary) << header;
+  return path;
+}
+
+const std::string kFields = "VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F U\n";
+
+// Found by fuzz/pcd_reader_fuzz: PCL 1.13's reader dereferences a null pointer on this file (its
+// header repeats, with a garbled FIELDS key and a WIDTH of non-digits). The header is checked
+// first and the file rejected in one line.
+TEST(LoadOrganizedPcd, AHeaderThatPclCrashesOnIsRejectedFirst) {
+  const std::string path =
+      std::string(COGREC_SOURCE_DIR) + "/fuzz/corpus/pcd/regression-repeated-header-lines.pcd";
+  ASSERT_TRUE(fs::exists(path));
+  EXPECT_EQ(MessageOf(path), path + ": its header has an unknown line 'FIEL?S'");
+}
+
+TEST(LoadOrganizedPcd, HeaderLinesMustBeKnownOnceAndInOrder) {
+  const std::string tail = "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary\n";
+  struct Case {
+    std::string name, header, message;
+  } cases[] = {
+      {"twice", kFields + "WIDTH 640\n" + tail, "its header has two WIDTH lines"},
+      {"size_first", "VERSION 0.7\nSIZE 4\nFIELDS x\n" + tail,
+       "its header's SIZE line comes before FIELDS"},
+      {"bad_size", "FIELDS x y z rgb\nSIZE 4 4 3 4\nTYPE F F F U\n" + tail,
+       "its header's SIZE value '3' is not 1, 2, 4 or 8"},
+      {"bad_type", "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F B\n" + tail,
+       "its header's TYPE value 'B' is not I, U or F"},
+      {"width_text", kFields + "WIDTH 64O\nHEIGHT 480\nPOINTS 307200\nDATA binary\n",
+       "its header's WIDTH value '64O' is not a whole number in [0, 1048576]"},
+      {"points", kFields + "WIDTH 640\nHEIGHT 480\nPOINTS 8\nDATA binary\n",
+       "its header's POINTS 8 is not WIDTH x HEIGHT = 307200"},
+      {"data", kFields + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA zip\n",
+       "its header's DATA 'zip' is not ascii, binary or binary_compressed"},
+      {"unknown", kFields + "COLOUR 1\n" + tail, "its header has an unknown line 'COLOUR'"},
+  };
+  for (const Case& c : cases) {
+    const fs::path path = WriteHeader(c.name, c.header);
+    EXPECT_EQ(MessageOf(path.string()), path.string() + ": " + c.message) << c.name;
+    fs::remove(path);
+  }
+}
+
 TEST(LoadOrganizedPcd, ReadsAnOrganizedXyzRgbCloud) {
   const fs::path path = WritePcd("good", "x y z rgb", 640, 480);
   const OrganizedCloud cloud = LoadOrganizedPcd(path.string());

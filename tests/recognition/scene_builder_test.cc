@@ -49,6 +49,30 @@ RecognizerParams TableAtZeroParams() {
   return params;
 }
 
+// Absurd readings (a PCD can hold any float; fuzz/recognizer_fuzz fed 1e30 m) change nothing:
+// the same box and table as without them, and no point of the table thinned from them.
+TEST_F(BoxOnTable, AbsurdlyFarReadingsChangeNothing) {
+  const RecognitionResult clean = Recognizer(TableAtZeroParams()).Recognize(
+      scene_.cloud, scene_.X_WC, CameraIntrinsics{});
+  OrganizedCloud cloud = scene_.cloud;
+  int changed = 0;
+  for (int i = 0; i < cloud.size(); i += 997) {
+    if (!cloud.IsValid(i)) continue;
+    cloud.p_C[i] *= 1e30f / cloud.p_C[i].z();  // the same ray, 1e30 m away
+    ++changed;
+  }
+  ASSERT_GT(changed, 50);
+  const RecognitionResult far = Recognizer(TableAtZeroParams()).Recognize(
+      cloud, scene_.X_WC, CameraIntrinsics{});
+  ASSERT_EQ(far.observation.objects.size(), clean.observation.objects.size());
+  EXPECT_NEAR((far.observation.objects[0].center_W - clean.observation.objects[0].center_W).norm(),
+              0.0, 0.005);
+  ASSERT_EQ(far.observation.contexts.size(), 1u);
+  for (const Eigen::Vector2d& xy : far.observation.contexts[0].seen_surface_xy_W) {
+    EXPECT_LT(xy.norm(), 10.0);
+  }
+}
+
 TEST_F(BoxOnTable, GivesTheBoxInTheWorld) {
   const RecognitionResult result = Recognizer(TableAtZeroParams()).Recognize(
       scene_.cloud, scene_.X_WC, CameraIntrinsics{});

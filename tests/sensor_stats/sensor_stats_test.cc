@@ -21,8 +21,8 @@ DepthImage Flat(double z_m) {
   return image;
 }
 
-// The bin of depth z in the default params.
-const RangeBinStats& BinAt(const SensorStats& stats, double z_m) {
+// The bin of depth z in the default params (a copy: the stats are often a temporary).
+RangeBinStats BinAt(const SensorStats& stats, double z_m) {
   for (const RangeBinStats& bin : stats.bins) {
     if (z_m >= bin.lo_m && z_m < bin.hi_m) return bin;
   }
@@ -45,7 +45,7 @@ TEST(SensorStats, DepthStepIsTheGapBetweenLevels) {
       image.depth_m[v * kW + u] = static_cast<float>(std::round(z / 0.004) * 0.004);
     }
   }
-  const RangeBinStats& bin = BinAt(Measure(image), 1.1);
+  const RangeBinStats bin = BinAt(Measure(image), 1.1);
   EXPECT_NEAR(bin.depth_step_m, 0.004, 1e-6);
   EXPECT_EQ(bin.pixels, kW * kH);
 }
@@ -86,7 +86,7 @@ TEST(SensorStats, AHoleInAPlaneCountsAndTheImageBorderDoesNot) {
   image.depth_m[200 * kW + 300] = NAN;
   image.depth_m[200 * kW + 301] = NAN;
   image.depth_m[0] = NAN;  // touches the border: not a hole on a surface
-  const RangeBinStats& bin = BinAt(Measure(image), 1.3);
+  const RangeBinStats bin = BinAt(Measure(image), 1.3);
   EXPECT_EQ(bin.hole_pixels, 2);
   EXPECT_NEAR(bin.HoleFraction(), 2.0 / (kW * kH - 1), 1e-9);
 }
