@@ -12,6 +12,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(COGREC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COGREC_BUILD_BENCH "Build build/bin/cogrec_bench" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target, with clang; with COGREC_FUZZ
+# also the libFuzzer targets of fuzz/. scripts/test-sanitized builds such a tree
+# (build-sanitize/) and runs the tests labelled `sanitize` and the fuzzers (docs/hardening.md).
+option(COGREC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (clang)" OFF)
+option(COGREC_FUZZ "Build the libFuzzer targets of fuzz/ (needs COGREC_SANITIZE)" OFF)
 
 # Every dependency comes from Debian 12 (scripts/install-deps installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -30,6 +35,7 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_program(GLAD_EXECUTABLE glad REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+include(cmake/CogrecSanitize.cmake)
 
 add_subdirectory(core)
 add_subdirectory(frame_io)
@@ -44,6 +50,10 @@ add_subdirectory(hw)
 add_subdirectory(models)
 add_subdirectory(app)
 include(cmake/CogrecInstall.cmake)
+if(COGREC_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
 
 if(COGREC_BUILD_TESTS)
   enable_testing()
@@ -51,6 +61,7 @@ if(COGREC_BUILD_TESTS)
   include(cmake/CogrecTesting.cmake)
   add_subdirectory(tests)
 endif()
+cogrec_add_sanitize_subset_target()
 
 if(COGREC_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -6,6 +6,10 @@
 function(cogrec_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS;PROPERTIES;LAUNCHER" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
+  if(ARG_NAME IN_LIST COGREC_SANITIZE_SUBSET)
+    list(APPEND ARG_LABELS sanitize)
+    cogrec_sanitize_needs(${ARG_NAME})
+  endif()
   if(ARG_LAUNCHER)
     # gtest_discover_tests reads it when called.
     set_target_properties(${ARG_NAME} PROPERTIES CROSSCOMPILING_EMULATOR "${ARG_LAUNCHER}")

@@ -7,6 +7,10 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#if COGREC_SANITIZE
+#include <dlfcn.h>
+#include <link.h>
+#endif
 
 namespace cogrec::sim {
 namespace {
@@ -26,6 +30,27 @@ std::string EglErrorName(EGLint error) {
     default: return "EGL error " + std::to_string(error);
   }
 }
+
+#if COGREC_SANITIZE
+// Built with the sanitizers (cmake/CogrecSanitize.cmake): keeps the GL drivers that EGL loaded
+// (Mesa's dri/*_dri.so) loaded until exit. eglTerminate unloads them, and LeakSanitizer can then
+// name neither the library nor the function of what they leave behind, so that its suppressions
+// (scripts/sanitizer/lsan.supp) cannot tell the driver's allocations from ours.
+void KeepGlDriversLoaded() {
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) {
+        if (std::strstr(info->dlpi_name, "/dri/") != nullptr) {
+          static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+        }
+        return 0;
+      },
+      &drivers);
+  for (const std::string& driver : drivers) {
+    dlopen(driver.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  }
+}
+#endif
 
 [[noreturn]] void Fail(const std::string& what) {
   throw GlContextError("egl: " + what + " (" + EglErrorName(eglGetError()) + ")");
@@ -134,6 +159,9 @@ class EglContext final : public GlContext {
     DoMakeCurrent();
     MarkCurrent();
     LoadFunctions(&LoadEglProc, detail);
+#if COGREC_SANITIZE
+    KeepGlDriversLoaded();
+#endif
   }
 
   ~EglContext() override {
