@@ -105,6 +105,21 @@ TEST_F(RecognizeCliTest, RecognizesARenderedFrame) {
   EXPECT_EQ(again.status, 0) << again.stderr_text;
 }
 
+// Issue 15's limits: a frame without a single depth reading (the camera covered, or a sensor that
+// gave nothing) is recognized as empty, not an error and not a crash.
+TEST_F(RecognizeCliTest, AFrameWithoutAnyDepthReadingIsEmpty) {
+  const fs::path frame = root_ / "frame";
+  const RunResult render =
+      RunCogrec("render worlds/homemate_room.yaml --seed 3 --out " + frame.string());
+  ASSERT_EQ(render.status, 0) << render.stderr_text;
+  ASSERT_TRUE(cv::imwrite((frame / "depth.png").string(), cv::Mat::zeros(480, 640, CV_16UC1)));
+  const RunResult run = RunCogrec("recognize --frame " + frame.string() + " --out " + out_.string());
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  const nlohmann::json json = ExpectOutput(640, 480);
+  EXPECT_EQ(json["contexts"].size(), 0u);
+  EXPECT_EQ(json["objects"].size(), 0u);
+}
+
 TEST_F(RecognizeCliTest, RecognizesAKinectCapture) {
   const fs::path pcd = fs::path(COGREC_SOURCE_DIR) / "../shared/data/mOSD/learn/learn29.pcd";
   if (!fs::exists(pcd)) GTEST_SKIP() << pcd << " is absent";
