@@ -28,7 +28,7 @@ const char* const kFiles[] = {"frame.json",    "rgb.png",    "depth.png",
 constexpr int kFileCount = sizeof(kFiles) / sizeof(kFiles[0]);
 const int kImageTypes[] = {CV_8UC1, CV_8UC3, CV_16UC1, CV_16UC3};
 
-void WriteImage(const std::filesystem::path& path, const std::uint8_t* bytes, std::size_t n) {
+void WriteImage(const char* name, const std::uint8_t* bytes, std::size_t n) {
   cogrec::fuzz::ByteReader in(bytes, n);
   const int width = in.U8(1) % 65;   // 0 is written as 1: PNG has no empty image
   const int height = in.U8(1) % 49;
@@ -40,7 +40,7 @@ void WriteImage(const std::filesystem::path& path, const std::uint8_t* bytes, st
   // As PNG whatever the file's name (frame.json may be given an image too).
   std::vector<std::uint8_t> png;
   cv::imencode(".png", image, png);
-  cogrec::fuzz::ScratchTree::Get().Write(path.filename().string(), png.data(), png.size());
+  cogrec::fuzz::ScratchTree::Get().Write(name, png.data(), png.size());
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t got = 0;
     const std::uint8_t* bytes = in.Bytes(in.U32(), &got);
     if (image) {
-      WriteImage(dir / name, bytes, got);
+      WriteImage(name, bytes, got);
     } else {
       tree.Write(name, bytes, got);
     }

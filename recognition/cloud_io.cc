@@ -283,28 +283,24 @@ bool Implausible(const Eigen::Vector3f& p) {
 
 }  // namespace
 
-bool HasImplausibleReadings(const OrganizedCloud& cloud) {
-  return std::any_of(cloud.p_C.begin(), cloud.p_C.end(), Implausible);
-}
-
-OrganizedCloud WithoutImplausibleReadings(OrganizedCloud cloud) {
+const OrganizedCloud& PlausibleCloud(const OrganizedCloud& input,
+                                     std::optional<OrganizedCloud>* cleaned) {
+  const std::size_t n = input.width > 0 && input.height > 0
+                            ? static_cast<std::size_t>(input.width) * input.height
+                            : 0;
+  if (n == 0 || input.p_C.size() != n || input.rgb.size() != 3 * n) {
+    throw InputError("organized cloud: " + std::to_string(input.width) + " x " +
+                     std::to_string(input.height) + " pixels, but " +
+                     std::to_string(input.p_C.size()) + " points and " +
+                     std::to_string(input.rgb.size()) + " colour bytes");
+  }
+  if (std::none_of(input.p_C.begin(), input.p_C.end(), Implausible)) return input;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (Eigen::Vector3f& p : cloud.p_C) {
+  *cleaned = input;
+  for (Eigen::Vector3f& p : (*cleaned)->p_C) {
     if (Implausible(p)) p = Eigen::Vector3f(nan, nan, nan);
   }
-  return cloud;
-}
-
-void CheckCloudLayout(const OrganizedCloud& cloud, const std::string& what) {
-  const std::size_t n = cloud.width > 0 && cloud.height > 0
-                            ? static_cast<std::size_t>(cloud.width) * cloud.height
-                            : 0;
-  if (n == 0 || cloud.p_C.size() != n || cloud.rgb.size() != 3 * n) {
-    throw InputError(what + ": " + std::to_string(cloud.width) + " x " +
-                     std::to_string(cloud.height) + " pixels, but " +
-                     std::to_string(cloud.p_C.size()) + " points and " +
-                     std::to_string(cloud.rgb.size()) + " colour bytes");
-  }
+  return **cleaned;
 }
 
 OrganizedCloud CloudFromFrame(const RgbdFrame& frame) {

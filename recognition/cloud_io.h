@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,10 @@ struct OrganizedCloud {
 // and the front end take them as no reading (fuzz/recognizer_fuzz found 1e30 m readings
 // undefined downstream and a table lost to them).
 inline constexpr float kFarthestReadingM = 100.0f;
-bool HasImplausibleReadings(const OrganizedCloud& cloud);
-// The cloud with those readings set to NaN (no reading).
-OrganizedCloud WithoutImplausibleReadings(OrganizedCloud cloud);
-// InputError unless p_C holds width * height points and rgb 3 bytes each (`what` names the cloud).
-void CheckCloudLayout(const OrganizedCloud& cloud, const std::string& what);
+// The cloud to work on: `input` itself, or, when it holds such readings, a copy in `*cleaned` with
+// them set to NaN. Throws InputError unless p_C holds width * height points and rgb 3 bytes each.
+const OrganizedCloud& PlausibleCloud(const OrganizedCloud& input,
+                                     std::optional<OrganizedCloud>* cleaned);
 
 // Loads an organized PCD (ascii, binary or binary_compressed) with float fields x y z and a
 // packed rgb (float) or rgba (uint32) field; other fields (label, normals...) are ignored.

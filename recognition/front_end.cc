@@ -26,11 +26,9 @@ std::vector<ContextSegments> RunFrontEnd(const OrganizedCloud& input,
                                          const FrontEndParams& params) {
   std::string error;
   if (!params.IsValid(&error)) throw InputError("FrontEndParams: " + error);
-  CheckCloudLayout(input, "organized cloud");
   // As the recognizer does: readings no sensor gives are no reading.
   std::optional<OrganizedCloud> cleaned;
-  if (HasImplausibleReadings(input)) cleaned = WithoutImplausibleReadings(input);
-  const OrganizedCloud& cloud = cleaned ? *cleaned : input;
+  const OrganizedCloud& cloud = PlausibleCloud(input, &cleaned);
   std::vector<ContextSegments> out;
   std::vector<Context> contexts = FindContexts(cloud, X_WC, params.contexts);
   if (contexts.empty()) return out;

@@ -228,11 +228,9 @@ RecognizedObject Recognizer::AnalyseJoined(const OrganizedCloud& cloud, const Ca
 RecognitionResult Recognizer::Recognize(const OrganizedCloud& input,
                                         const std::optional<RigidTransform>& X_WC,
                                         const std::optional<CameraIntrinsics>& intrinsics) const {
-  CheckCloudLayout(input, "organized cloud");
   // Readings no sensor gives are no reading (copied only where there are any).
   std::optional<OrganizedCloud> cleaned;
-  if (HasImplausibleReadings(input)) cleaned = WithoutImplausibleReadings(input);
-  const OrganizedCloud& cloud = cleaned ? *cleaned : input;
+  const OrganizedCloud& cloud = PlausibleCloud(input, &cleaned);
   RecognitionResult result;
   result.timings = {{"contexts", 0.0},  {"octree", 0.0}, {"segmentation", 0.0},
                     {"occlusion", 0.0}, {"features", 0.0}, {"fusion", 0.0},

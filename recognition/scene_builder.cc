@@ -90,9 +90,10 @@ ContextObservation ObserveContext(const OrganizedCloud& cloud, const Context& co
     const Eigen::Vector3d p_C = cloud.p_C[i].cast<double>();
     const Eigen::Vector3d on_plane_C = p_C - context.HeightOf(p_C) * context.normal_C;
     const Eigen::Vector2d xy = (X_WC * on_plane_C).head<2>();
-    // A square centimetre's key. A point farther than 10^7 m (an absurd reading of a PCD) has
-    // none and is left out; through int64 first, since a negative double cast straight to an
-    // unsigned is undefined (both found by the sanitizers and fuzz/recognizer_fuzz).
+    // A square centimetre's key. A point farther than 10^7 m has none and is left out (the
+    // readings are within kFarthestReadingM, but a frame's X_WC may be absurd); through int64
+    // first, since a negative double cast straight to an unsigned is undefined (both found by
+    // the sanitizers and fuzz/recognizer_fuzz).
     const double column_cm = std::floor(xy.x() / kThinning_m);
     const double row_cm = std::floor(xy.y() / kThinning_m);
     constexpr double kFarthest_cm = 1e9;
