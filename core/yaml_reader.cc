@@ -229,7 +229,10 @@ std::string YamlReader::ExistingPath(const std::string& key) const {
   const fs::path resolved =
       fs::path(relative).is_absolute() ? fs::path(relative)
                                        : fs::path(file_).parent_path() / relative;
-  if (!fs::is_regular_file(resolved)) {
+  // The error_code overload: a name the file system refuses (too long, found by
+  // fuzz/scenario_loader_fuzz) is a file not found, not a filesystem_error.
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec)) {
     Fail(key, "file not found: " + resolved.lexically_normal().string());
   }
   return resolved.lexically_normal().string();

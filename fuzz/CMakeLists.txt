@@ -23,7 +23,7 @@ function(cogrec_add_fuzzer)
   set(findings ${CMAKE_BINARY_DIR}/fuzz/findings)
   file(MAKE_DIRECTORY ${work} ${findings})
   add_test(NAME fuzz.${ARG_NAME}
-    COMMAND $<TARGET_FILE:${ARG_NAME}> -max_total_time=${COGREC_FUZZ_SECONDS} -timeout=30
+    COMMAND $<TARGET_FILE:${ARG_NAME}> -seed=1 -max_total_time=${COGREC_FUZZ_SECONDS} -timeout=30
             -rss_limit_mb=3072 -print_final_stats=1 -artifact_prefix=${findings}/${ARG_NAME}-
             ${work} ${ARG_CORPUS})
   set_tests_properties(fuzz.${ARG_NAME} PROPERTIES LABELS "fuzz;sanitize"
@@ -34,7 +34,7 @@ set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 cogrec_add_fuzzer(NAME world_loader_fuzz SOURCE world_loader_fuzz.cc LIBS cogrec_sim
   CORPUS ${PROJECT_SOURCE_DIR}/worlds)
 cogrec_add_fuzzer(NAME scenario_loader_fuzz SOURCE scenario_loader_fuzz.cc LIBS cogrec_errand
-  CORPUS ${PROJECT_SOURCE_DIR}/scenarios)
+  CORPUS ${PROJECT_SOURCE_DIR}/scenarios ${seeds}/scenario)
 cogrec_add_fuzzer(NAME study_loader_fuzz SOURCE study_loader_fuzz.cc LIBS cogrec_study
   CORPUS ${PROJECT_SOURCE_DIR}/scenarios)
 cogrec_add_fuzzer(NAME pcd_reader_fuzz SOURCE pcd_reader_fuzz.cc LIBS cogrec_recognition

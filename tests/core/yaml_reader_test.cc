@@ -179,6 +179,16 @@ TEST_F(YamlReaderTest, ExistingPathResolvesAgainstTheFilesFolder) {
             path + ": missing: file not found: " + (dir_ / "meshes/none.obj").string());
 }
 
+// Found by fuzz/scenario_loader_fuzz: a name the file system refuses (longer than NAME_MAX) is a
+// file not found, not a filesystem_error escaping the loader.
+TEST_F(YamlReaderTest, ExistingPathCallsANameTooLongNotFound) {
+  const std::string name(300, 'w');
+  const std::string path = Write("worlds/room.yaml", "mesh: " + name + "\n");
+  const YamlReader r = YamlReader::LoadFile(path);
+  EXPECT_EQ(ErrorOf([&] { r.ExistingPath("mesh"); }),
+            path + ": mesh: file not found: " + (dir_ / "worlds" / name).string());
+}
+
 TEST_F(YamlReaderTest, ExistingPathTakesAbsolutePaths) {
   const std::string mesh = Write("cup.obj", "");
   const YamlReader r = Load("mesh: " + mesh + "\n");
