@@ -13,7 +13,7 @@ set(COGREC_SANITIZE_SUBSET
   world_config_test catalogue_test robot_model_test physics_world_test kinect_model_test
   kinect_params_test parallel_rows_test renderer_test
   search_geometry_test search_occlusion_test search_detection_model_test search_navigation_test
-  search_belief_test search_planner_test
+  search_belief_test search_planner_test search_planner_regression_test
   cloud_io_test segmentation_test segmentation_score_test occlusion_boundary_test
   scene_builder_test polygon_test fusion_test features_test model_training_test
   adaptive_confidence_test contexts_test

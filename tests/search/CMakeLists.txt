@@ -4,3 +4,4 @@ cogrec_add_test(NAME search_detection_model_test SOURCES detection_model_test.cc
 cogrec_add_test(NAME search_navigation_test SOURCES navigation_test.cc LIBS cogrec_search)
 cogrec_add_test(NAME search_belief_test SOURCES belief_test.cc LIBS cogrec_search)
 cogrec_add_test(NAME search_planner_test SOURCES planner_test.cc LIBS cogrec_search)
+cogrec_add_test(NAME search_planner_regression_test SOURCES planner_regression_test.cc LIBS cogrec_search)
