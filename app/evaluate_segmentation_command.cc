@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,10 @@
 #include "core/input_error.h"
 #include "frame_io/preview.h"
 #include "recognition/cloud_io.h"
+#include "recognition/feature_models.h"
 #include "recognition/front_end.h"
 #include "recognition/mosd.h"
+#include "recognition/recognizer.h"
 #include "recognition/segmentation_score.h"
 #include "sim/test_bench.h"
 #include "sim/world_config.h"
@@ -39,6 +42,7 @@ struct EvaluateSegmentationFlags {
   std::vector<std::string> set;
   std::string json;
   std::string pictures;
+  std::string models;
 };
 
 // The front-end parameters --set may change, by the name it takes them under.
@@ -154,7 +158,7 @@ std::vector<fs::path> PcdFiles(const std::string& argument) {
 }
 
 // Scores one labelled mOSD capture; with `pictures`, also writes its picture there.
-SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndParams& front_params,
+SceneResult ScoreMosdScene(const fs::path& file, const training::ClutterSegmenter& segmenter,
                            const recognition::SegmentationScoreParams& params,
                            const fs::path& pictures) {
   const recognition::OrganizedCloud cloud = recognition::LoadOrganizedPcd(file.string());
@@ -162,7 +166,7 @@ SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndPara
       recognition::MosdObjectOfPixel(recognition::LoadPcdUintField(file.string(), "label"));
   const auto start = std::chrono::steady_clock::now();
   const std::vector<recognition::ContextSegments> front =
-      recognition::RunFrontEnd(cloud, std::nullopt, std::nullopt, front_params);
+      segmenter(cloud, std::nullopt, std::nullopt);
   SceneResult result;
   result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                   .count();
@@ -185,7 +189,7 @@ SceneResult ScoreMosdScene(const fs::path& file, const recognition::FrontEndPara
 // `pictures`, also writes each view's picture there and its world as VIEW.world.yaml, whose first
 // lines give the `cogrec render` command that renders the view again.
 std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& flags,
-                                            const recognition::FrontEndParams& front_params,
+                                            const training::ClutterSegmenter& segmenter,
                                             const fs::path& pictures) {
   const training::ClutterViewParams params = flags.views.Params();
   training::ClutterViewSink sink;
@@ -212,7 +216,7 @@ std::vector<SceneResult> ScoreRenderedViews(const EvaluateSegmentationFlags& fla
     };
   }
   const std::vector<training::ClutterView> views = training::EvaluateClutterSegmentation(
-      sim::LoadWorldConfig(flags.views.world), params, front_params, sink);
+      sim::LoadWorldConfig(flags.views.world), params, segmenter, sink);
   std::vector<SceneResult> results;
   for (const training::ClutterView& view : views) {
     results.push_back({"view" + std::to_string(view.index), training::ToString(view.arrangement),
@@ -240,6 +244,23 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   }
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
   const recognition::FrontEndParams front_params = ParamsWithOverrides(flags.set);
+  // Without models the front end's segments are scored; with them the recognizer's, after the
+  // parts it joins and the stacks it cuts by the models' evidence.
+  std::optional<recognition::Recognizer> recognizer;
+  if (!flags.models.empty()) {
+    if (!fs::is_regular_file(flags.models)) {
+      throw InputError("--models " + flags.models + ": no such file");
+    }
+    recognition::RecognizerParams recognizer_params;
+    recognizer_params.front_end = front_params;
+    recognizer.emplace(recognizer_params, recognition::ReadObjectModels(flags.models));
+  }
+  const training::ClutterSegmenter segmenter =
+      [&](const recognition::OrganizedCloud& cloud, const std::optional<RigidTransform>& X_WC,
+          const std::optional<CameraIntrinsics>& K) {
+        if (recognizer) return recognizer->Recognize(cloud, X_WC, K).front_end;
+        return recognition::RunFrontEnd(cloud, X_WC, K, front_params);
+      };
   std::vector<fs::path> files;
   for (const std::string& argument : flags.mosd) {
     for (const fs::path& file : PcdFiles(argument)) files.push_back(file);
@@ -247,10 +268,10 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   std::vector<SceneResult> scenes;
   const auto score_all = [&](const fs::path& pictures) {
     for (const fs::path& file : files) {
-      scenes.push_back(ScoreMosdScene(file, front_params, params, pictures));
+      scenes.push_back(ScoreMosdScene(file, segmenter, params, pictures));
     }
     if (flags.views.rendered > 0) {
-      for (SceneResult& view : ScoreRenderedViews(flags, front_params, pictures)) {
+      for (SceneResult& view : ScoreRenderedViews(flags, segmenter, pictures)) {
         scenes.push_back(view);
       }
     }
@@ -283,8 +304,10 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
   std::printf("category           scenes objects found recall precision extra/scene glued\n");
   for (const auto& [category, entry] : by_category) PrintRow(category, entry.first, entry.second);
   PrintRow("all", static_cast<int>(scenes.size()), total);
-  std::printf("%.1f ms a scene (contexts, octree, segmentation); IoU >= %g\n",
-              ms / std::max<std::size_t>(1, scenes.size()), flags.score.min_iou);
+  std::printf("%.1f ms a scene (%s); IoU >= %g\n",
+              ms / std::max<std::size_t>(1, scenes.size()),
+              flags.models.empty() ? "contexts, octree, segmentation" : "recognition with models",
+              flags.score.min_iou);
 
   if (!flags.json.empty()) {
     nlohmann::json root = {{"min_iou", flags.score.min_iou}, {"total", ScoreJson(total)}};
@@ -334,6 +357,10 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
   options->Value("--json", &flags->json,
                  "Also write the scores per scene and category to this JSON file (per scene "
                  "also glued_pairs)");
+  options->Value("--models", &flags->models,
+                 "Trained object models (such as build/models/object_models.json): score the "
+                 "segments the recognizer delivers, after the parts of one object it joins and "
+                 "the stacks it cuts by the models' evidence, instead of the front end's");
   options->Value("--pictures", &flags->pictures,
                  "Also write a picture a scene to this folder (segments over the colours beside "
                  "the ground truth) and, for rendered views, the world file with the `cogrec "

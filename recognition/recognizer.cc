@@ -11,6 +11,7 @@
 
 #include "core/input_error.h"
 #include "recognition/colour_features.h"
+#include "recognition/feature_models.h"
 #include "recognition/fusion.h"
 #include "recognition/geometric_features.h"
 #include "recognition/scene_builder.h"
@@ -45,6 +46,67 @@ std::vector<ObjectSegment> WithPartsJoined(const std::vector<ObjectSegment>& seg
   return out;
 }
 
+// Evidence (equation (1)'s log ratio) of an analysed segment for its best model; -infinity when
+// it has none or the evidence is undefined.
+double BestEvidence(const RecognizedObject& object) {
+  if (object.best_model < 0) return -std::numeric_limits<double>::infinity();
+  const double e = EvidenceLogRatio(object.best_model, object.likelihoods);
+  return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
+}
+
+// The segment made of `cells` of the octree: their pixels (sorted) and the points' mean.
+ObjectSegment SegmentOfCells(const Octree& octree, const OrganizedCloud& cloud,
+                             std::vector<int> cells) {
+  ObjectSegment part;
+  std::sort(cells.begin(), cells.end());
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int c : cells) {
+    for (int i : octree.CellPixels(c)) {
+      part.pixels.push_back(i);
+      sum += cloud.p_C[i].cast<double>();
+    }
+  }
+  std::sort(part.pixels.begin(), part.pixels.end());
+  part.cells = std::move(cells);
+  part.point_count = static_cast<int>(part.pixels.size());
+  if (part.point_count > 0) part.centroid_C = sum / part.point_count;
+  return part;
+}
+
+// The strongest evidence any model has from the nine geometric numbers alone (the log of
+// equation (1)'s ratio over those rows, without occlusion or environment confidence).
+double GeometricEvidence(const ObjectModelSet& models, const GeometricFeatures& features) {
+  const std::array<double, GeometricFeatures::kCount> x = features.AsArray();
+  const std::size_t n = models.objects.size();
+  std::vector<std::array<double, GeometricFeatures::kCount>> log_l(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      log_l[i][k] = std::log(models.objects[i].geometric[k].Likelihood(x[k]));
+    }
+  }
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    double e = 0.0;
+    for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      double rival = -std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j != i) rival = std::max(rival, log_l[j][k]);
+      }
+      e += log_l[i][k] - rival;
+    }
+    best = std::max(best, e);
+  }
+  return best;
+}
+
+// `context` raised by `height_m` along its normal: heights above it are heights above the cut.
+Context Raised(const Context& context, double height_m) {
+  Context raised = context;
+  raised.origin_C += height_m * context.normal_C;
+  raised.offset_m -= height_m;
+  return raised;
+}
+
 }  // namespace
 
 bool RecognizerParams::IsValid(std::string* error) const {
@@ -63,6 +125,26 @@ bool RecognizerParams::IsValid(std::string* error) const {
   }
   if (!(merge_evidence_tolerance >= 0.0)) {
     if (error != nullptr) *error = "merge_evidence_tolerance: must be at least 0";
+    return false;
+  }
+  if (!std::isfinite(split_min_part_evidence)) {
+    if (error != nullptr) *error = "split_min_part_evidence: must be finite";
+    return false;
+  }
+  if (!(split_evidence_gain >= 0.0 && std::isfinite(split_evidence_gain))) {
+    if (error != nullptr) *error = "split_evidence_gain: must be at least 0";
+    return false;
+  }
+  if (std::isnan(split_max_whole_evidence)) {
+    if (error != nullptr) *error = "split_max_whole_evidence: must be a number";
+    return false;
+  }
+  if (split_min_part_cells < 1 || split_min_part_points < 1 || split_screened_cuts < 1) {
+    if (error != nullptr) {
+      *error = split_min_part_cells < 1    ? "split_min_part_cells: must be at least 1"
+               : split_min_part_points < 1 ? "split_min_part_points: must be at least 1"
+                                           : "split_screened_cuts: must be at least 1";
+    }
     return false;
   }
   return true;
@@ -101,8 +183,13 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   RecognizedObject object;
   object.segment_index = s;
   const ObjectSegment& segment = segments[s];
+  const Octree& octree = cs.octree;
+  // An object standing on another is measured from the other's top.
+  std::optional<Context> raised;
+  if (segment.base_height_m > 0.0) raised = Raised(cs.context, segment.base_height_m);
+  const Context& context = raised ? *raised : cs.context;
   auto start = Clock::now();
-  object.occlusion = FindOcclusionBoundary(cloud, K, cs.context, cs.octree, segment, segments,
+  object.occlusion = FindOcclusionBoundary(cloud, K, context, octree, segment, segments,
                                            params_.occlusion);
   for (int f = 0; f < kFeatureCount; ++f) {
     object.occlusion_confidence[f] =
@@ -111,14 +198,14 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   ms->occlusion += MsSince(start);
 
   start = Clock::now();
-  object.features.geometric = ComputeGeometricFeatures(cs.octree, segment, cs.context);
+  object.features.geometric = ComputeGeometricFeatures(octree, segment, context);
   object.features.colour = ComputeColourFeatures(cloud, segment);
   object.features.sift = ComputeSiftFeatures(cloud, segment);
   // The environment the features were measured in, and how far to trust them there.
   object.environment = MeasureObjectEnvironment(cloud, segment, environment,
                                                 params_.front_end.sensor, params_.adaptive);
   object.environment_confidence = EnvironmentConfidence(
-      environment, object.environment, cs.octree.params().cell_size_m, params_.adaptive);
+      environment, object.environment, octree.params().cell_size_m, params_.adaptive);
   for (int f = 0; f < kFeatureCount; ++f) {
     object.confidence[f] = object.occlusion_confidence[f] * object.environment_confidence[f];
   }
@@ -198,6 +285,104 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
   }
 }
 
+void Recognizer::SplitStackedObjects(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                     const FrameEnvironment& environment, ContextSegments* cs,
+                                     std::vector<RecognizedObject>* objects) const {
+  // Where a lower object's top may be: each model's body height, once within half a cell.
+  const double cell = cs->octree.params().cell_size_m;
+  std::vector<double> cuts;
+  for (const ObjectModel& model : models_->objects) cuts.push_back(model.geometric[0].mean);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                         [cell](double a, double b) { return b - a < 0.5 * cell; }),
+             cuts.end());
+  struct Trial {
+    double screen = 0.0;  // the weaker part's geometric evidence
+    double height = 0.0;
+    std::vector<ObjectSegment> segments;
+  };
+  for (bool cut = true; cut;) {
+    cut = false;
+    std::vector<ObjectSegment>& segments = cs->segments;
+    for (std::size_t s = 0; s < segments.size() && !cut; ++s) {
+      const double whole = BestEvidence((*objects)[s]);
+      if (!(whole < params_.split_max_whole_evidence)) continue;
+      // Heights above what the segment stands on.
+      const double base = segments[s].base_height_m;
+      std::vector<double> heights;
+      for (int c : segments[s].cells) {
+        heights.push_back(cs->context.HeightOf(cs->octree.cell(c).mean_C.cast<double>()) - base);
+      }
+      // Every cut screened by the parts' shapes alone (cheap); the best few analysed in full.
+      std::vector<Trial> trials;
+      for (double height : cuts) {
+        std::vector<int> lower, upper;
+        for (std::size_t i = 0; i < heights.size(); ++i) {
+          (heights[i] < height ? lower : upper).push_back(segments[s].cells[i]);
+        }
+        if (static_cast<int>(lower.size()) < params_.split_min_part_cells ||
+            static_cast<int>(upper.size()) < params_.split_min_part_cells) {
+          continue;
+        }
+        // The parts in the list in place of the whole: the lower at s, the upper last.
+        Trial trial;
+        trial.height = height;
+        trial.segments = segments;
+        ObjectSegment& below = trial.segments[s];
+        below = SegmentOfCells(cs->octree, cloud, std::move(lower));
+        below.id = segments[s].id;
+        below.base_height_m = base;
+        ObjectSegment above = SegmentOfCells(cs->octree, cloud, std::move(upper));
+        above.id = static_cast<int>(segments.size()) + 1;
+        above.base_height_m = base + height;
+        if (below.point_count < params_.split_min_part_points ||
+            above.point_count < params_.split_min_part_points) {
+          continue;
+        }
+        const auto shape_evidence = [&](const ObjectSegment& part) {
+          return GeometricEvidence(
+              *models_, ComputeGeometricFeatures(cs->octree, part,
+                                                 Raised(cs->context, part.base_height_m)));
+        };
+        trial.screen = std::min(shape_evidence(below), shape_evidence(above));
+        trial.segments.push_back(std::move(above));
+        trials.push_back(std::move(trial));
+      }
+      std::stable_sort(trials.begin(), trials.end(),
+                       [](const Trial& a, const Trial& b) { return a.screen > b.screen; });
+      if (static_cast<int>(trials.size()) > params_.split_screened_cuts) {
+        trials.resize(params_.split_screened_cuts);
+      }
+      double best = -std::numeric_limits<double>::infinity();
+      std::vector<ObjectSegment> best_segments;
+      for (Trial& trial : trials) {
+        const int upper = static_cast<int>(trial.segments.size()) - 1;
+        const double weaker = std::min(
+            BestEvidence(Analyse(cloud, K, environment, *cs, trial.segments,
+                                 static_cast<int>(s))),
+            BestEvidence(Analyse(cloud, K, environment, *cs, trial.segments,
+                                 upper)));
+        if (weaker >= params_.split_min_part_evidence &&
+            weaker >= whole + params_.split_evidence_gain && weaker > best) {
+          best = weaker;
+          best_segments = std::move(trial.segments);
+        }
+      }
+      if (best_segments.empty()) continue;
+      // Accepted: renumber by decreasing point count and analyse the context's segments again
+      // (occluder ids changed).
+      NumberByPointCount(&best_segments);
+      segments = std::move(best_segments);
+      objects->clear();
+      for (std::size_t k = 0; k < segments.size(); ++k) {
+        objects->push_back(Analyse(cloud, K, environment, *cs, segments,
+                                   static_cast<int>(k)));
+      }
+      cut = true;
+    }
+  }
+}
+
 RecognizedObject Recognizer::AnalyseJoined(const OrganizedCloud& cloud, const CameraIntrinsics& K,
                                            const RecognitionResult& result,
                                            const std::vector<int>& ids) const {
@@ -266,6 +451,9 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& input,
     if (models_ && params_.merge_parts_of_one_object) {
       start = Clock::now();
       MergePartsOfOneObject(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
+    }
+    if (models_ && params_.split_stacked_objects) {
+      SplitStackedObjects(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
       result.timings[kFusion].ms += MsSince(start);
     }
   }

@@ -35,6 +35,28 @@ struct RecognizerParams {
   // the cup 2 cm off its centre. 1, ln 10 and 5 all join it, and gave the same tuning views and
   // scenarios (docs/recognition.md).
   double merge_evidence_tolerance = 2.302585092994046;
+  // With models: stacked objects that the segmentation left as one segment (flush sides, one
+  // colour) are cut apart where the models say so. A segment that no model explains (its best
+  // evidence, the log of equation (1)'s ratio, below split_max_whole_evidence) is tried cut
+  // across at the height of each model's body (its mean height feature) above what it stands
+  // on: the part below is measured from there, the part above from the cut (it stands on the
+  // lower object; ObjectSegment::base_height_m). The split_screened_cuts cuts whose parts' shapes
+  // alone match a model best are analysed in full, and the best of them is taken when the weaker
+  // part's evidence is at least split_min_part_evidence and exceeds the whole's by
+  // split_evidence_gain. Cutting repeats on the parts (a stack of three).
+  // Chosen on the tuning seeds 3 and 5 (150 rendered views each, 30 an arrangement) and all 53
+  // mOSD scenes (docs/recognition.md, "Stacks cut by the models").
+  bool split_stacked_objects = true;
+  double split_max_whole_evidence = 0.0;
+  // Below 0: in clutter an object's own model often has evidence a little below 0, the best
+  // rival winning a few features; -2 cut no real mOSD object (whose objects no model knows),
+  // -3 and -4 cut a real cylinder; -inf cut real objects and single rendered ones.
+  double split_min_part_evidence = -2.0;
+  double split_evidence_gain = 2.302585092994046;  // ln 10, as the merge's tolerance
+  // Each part keeps at least this many octree cells and points.
+  int split_min_part_cells = 10;
+  int split_min_part_points = 300;
+  int split_screened_cuts = 2;  // all cuts analysed in full found the same objects (seed 3)
 
   // False, with a message naming the field and the rule, when a value is out of range.
   bool IsValid(std::string* error) const;
@@ -116,8 +138,9 @@ class Recognizer {
 
  private:
   // Occlusion boundary cells, features and (with models) fusion of segments[s], a segment list
-  // on the context and octree of `cs` (its own or one with some segments joined); the
-  // time of each of the three is added to `ms` when given.
+  // on the context and octree of `cs` (its own or one with some segments joined or cut);
+  // heights are measured from the context raised by the segment's base height. The time of each
+  // of the three is added to `ms` when given.
   struct AnalysisMs {
     double occlusion = 0.0, features = 0.0, fusion = 0.0;
   };
@@ -129,6 +152,11 @@ class Recognizer {
   void MergePartsOfOneObject(const OrganizedCloud& cloud, const CameraIntrinsics& K,
                              const FrameEnvironment& environment, ContextSegments* cs,
                              std::vector<RecognizedObject>* objects) const;
+
+  // RecognizerParams::split_stacked_objects on one context's segments and their analyses.
+  void SplitStackedObjects(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                           const FrameEnvironment& environment, ContextSegments* cs,
+                           std::vector<RecognizedObject>* objects) const;
 
   RecognizerParams params_;
   std::optional<ObjectModelSet> models_;

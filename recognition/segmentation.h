@@ -142,6 +142,9 @@ struct ObjectSegment {
   std::vector<int> pixels;  // row-major pixel indices of its points
   int point_count = 0;
   Eigen::Vector3d centroid_C = Eigen::Vector3d::Zero();
+  // Height above the context of what the segment stands on: 0 on the context; the lower
+  // object's top for the upper part of a stack the recognizer cut (Recognizer, split).
+  double base_height_m = 0.0;
 };
 
 // cloud and intrinsics: the frame the octree was built from, for the occlusion test; sensor: its
@@ -153,7 +156,7 @@ std::vector<ObjectSegment> SegmentOctree(const Octree& octree, const OrganizedCl
                                          const SensorModelParams& sensor = {});
 
 // The union of two segments of one octree: their cells and pixels (sorted), points and point-
-// weighted centroid; its id is the smaller of theirs.
+// weighted centroid; its id and base height are the smaller of theirs.
 ObjectSegment JoinSegments(const ObjectSegment& a, const ObjectSegment& b);
 
 // Orders segments by decreasing point count (ties keep their order) and sets their ids to 1, 2,

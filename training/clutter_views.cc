@@ -277,6 +277,18 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
                                                      const ClutterViewParams& params,
                                                      const recognition::FrontEndParams& front_end,
                                                      const ClutterViewSink& sink) {
+  const ClutterSegmenter front = [&front_end](const recognition::OrganizedCloud& cloud,
+                                              const std::optional<RigidTransform>& X_WC,
+                                              const std::optional<CameraIntrinsics>& intrinsics) {
+    return recognition::RunFrontEnd(cloud, X_WC, intrinsics, front_end);
+  };
+  return EvaluateClutterSegmentation(base, params, front, sink);
+}
+
+std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& base,
+                                                     const ClutterViewParams& params,
+                                                     const ClutterSegmenter& segmenter,
+                                                     const ClutterViewSink& sink) {
   const ClutterGenerator generator(base, params);
   recognition::SegmentationScoreParams score_params;
   score_params.min_object_pixels = params.min_object_pixels;
@@ -294,7 +306,7 @@ std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& bas
     }
     const auto start = std::chrono::steady_clock::now();
     const std::vector<recognition::ContextSegments> contexts =
-        recognition::RunFrontEnd(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics, front_end);
+        segmenter(cloud, frame.frame.X_WC, frame.frame.rgb_intrinsics);
     const double front_end_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::vector<std::vector<int>> segments;

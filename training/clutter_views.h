@@ -125,8 +125,20 @@ sim::SimFrame RenderClutterView(const ClutterGenerator& generator, int index,
                                 const sim::TestBenchOptions& options, ClutterScene* scene = nullptr,
                                 double* tilt_rad = nullptr);
 
+// What is scored: the segments of each context of one frame (the front end's, or the
+// recognizer's after its model-based joins and cuts).
+using ClutterSegmenter = std::function<std::vector<recognition::ContextSegments>(
+    const recognition::OrganizedCloud& cloud, const std::optional<RigidTransform>& X_WC,
+    const std::optional<CameraIntrinsics>& intrinsics)>;
+
 // Renders params.views views from params.first_view on (each its own world, settled by the
-// physics) and scores the front end's segments against the rendered labels. Throws InputError for invalid params or files.
+// physics) and scores the segments `segmenter` finds against the rendered labels. Throws
+// InputError for invalid params or files.
+std::vector<ClutterView> EvaluateClutterSegmentation(const sim::WorldConfig& base,
+                                                     const ClutterViewParams& params,
+                                                     const ClutterSegmenter& segmenter,
+                                                     const ClutterViewSink& sink = nullptr);
+// The same with the front end's segments (recognition::RunFrontEnd with `front_end`).
 std::vector<ClutterView> EvaluateClutterSegmentation(
     const sim::WorldConfig& base, const ClutterViewParams& params,
     const recognition::FrontEndParams& front_end = {}, const ClutterViewSink& sink = nullptr);

@@ -21,7 +21,9 @@ cogrec_add_test(NAME bad_input_test SOURCES bad_input_test.cc LABELS slow)
 add_dependencies(bad_input_test cogrec)
 cogrec_add_test(NAME evaluate_segmentation_cli_test SOURCES evaluate_segmentation_cli_test.cc
   LIBS cogrec_sim nlohmann_json::nlohmann_json ${OpenCV_LIBS} LABELS slow)
-add_dependencies(evaluate_segmentation_cli_test cogrec)
+add_dependencies(evaluate_segmentation_cli_test cogrec object_models)
+target_compile_definitions(evaluate_segmentation_cli_test PRIVATE
+  COGREC_TEST_OBJECT_MODELS="${CMAKE_BINARY_DIR}/models/object_models.json")
 cogrec_add_test(NAME command_options_test SOURCES command_options_test.cc
   LIBS cogrec_command_options)
 # The determinism matrix: runs and studies repeated, across contexts and --jobs (about 40 s).

@@ -105,6 +105,24 @@ TEST_F(EvaluateSegmentationCliTest, AnUnwritablePictureFolderIsOneLineAndLeavesN
   EXPECT_FALSE(fs::exists(pictures));
 }
 
+// With models the recognizer's segments are scored (after its joins and cuts); a models file that
+// is not there is one line naming it.
+TEST_F(EvaluateSegmentationCliTest, ModelsScoreTheRecognizersSegments) {
+  const RunResult run = RunCogrec("evaluate-segmentation --rendered 1 --arrangements stacked "
+                                  "--models " COGREC_TEST_OBJECT_MODELS);
+  ASSERT_EQ(run.status, 0) << run.stderr_text;
+  EXPECT_NE(run.stdout_text.find("stacked"), std::string::npos) << run.stdout_text;
+  EXPECT_NE(run.stdout_text.find("recognition with models"), std::string::npos)
+      << run.stdout_text;
+
+  const fs::path missing = dir_ / "no_models.json";
+  const RunResult bad =
+      RunCogrec("evaluate-segmentation --rendered 1 --models " + missing.string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.stderr_text,
+            "cogrec: --models " + missing.string() + ": no such file\n");
+}
+
 // The lines of `help` that describe `flag` (its line and the wrapped lines after it).
 std::string HelpOf(const std::string& help, const std::string& flag) {
   const std::size_t at = help.find("  " + flag + " ");

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
@@ -115,6 +117,29 @@ TEST_F(RecognizerTest, ATargetWithoutAModelIsAnInputError) {
   }
   EXPECT_THROW(Recognizer({}, models, "yellow_cup"), InputError);
   EXPECT_THROW(Recognizer({}, std::nullopt, "yellow_cup"), InputError);
+}
+
+TEST(RecognizerParamsTest, NamesTheStackCutSettingItRejects) {
+  const auto error_of = [](const RecognizerParams& params) {
+    std::string error;
+    EXPECT_FALSE(params.IsValid(&error));
+    return error;
+  };
+  RecognizerParams params;
+  std::string error;
+  EXPECT_TRUE(params.IsValid(&error)) << error;
+  params.split_evidence_gain = -1.0;
+  EXPECT_EQ(error_of(params), "split_evidence_gain: must be at least 0");
+  params = {};
+  params.split_min_part_evidence = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of(params), "split_min_part_evidence: must be finite");
+  params = {};
+  params.split_screened_cuts = 0;
+  EXPECT_EQ(error_of(params), "split_screened_cuts: must be at least 1");
+  params = {};
+  params.split_min_part_points = 0;
+  EXPECT_EQ(error_of(params), "split_min_part_points: must be at least 1");
+  EXPECT_THROW(Recognizer(params, std::nullopt), InputError);
 }
 
 }  // namespace

@@ -8,9 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "sim/world_config.h"
+#include "tests/training/view_helpers.h"
 
 namespace cogrec::training {
 namespace {
+
+using testing::OneView;
 
 const std::string kRoom = std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml";
 
@@ -80,16 +83,6 @@ TEST(EvaluateClutterSegmentation, ScoresEveryArrangement) {
   // Apart, nothing is glued and every object is found.
   EXPECT_EQ(views[0].score.glued, 0);
   EXPECT_EQ(views[0].score.found, views[0].score.objects);
-}
-
-// View `view` of `seed` alone, drawn with arrangement `arrangement`.
-ClutterViewParams OneView(unsigned seed, int view, ClutterArrangement arrangement) {
-  ClutterViewParams params;
-  params.seed = seed;
-  params.first_view = view;
-  params.views = 1;
-  params.arrangements = {arrangement};
-  return params;
 }
 
 // A view of `seed` drawn as `arrangement`, scored with the shipped front end and with

@@ -14,6 +14,7 @@
 #include "recognition/feature_models.h"
 #include "recognition/recognizer.h"
 #include "sim/test_bench.h"
+#include "tests/training/view_helpers.h"
 #include "training/solo_views.h"
 
 namespace cogrec::training {
@@ -22,6 +23,7 @@ namespace {
 using recognition::RecognitionResult;
 using recognition::Recognizer;
 using recognition::RecognizerParams;
+using testing::SegmentsOn;
 
 const std::string kRoom = std::string(COGREC_SOURCE_DIR) + "/worlds/homemate_room.yaml";
 
@@ -43,20 +45,6 @@ RecognitionResult Recognise(const Look& look, bool merge) {
   const Recognizer recognizer(params,
                               recognition::ReadObjectModels(errand::DefaultObjectModelsPath()));
   return recognizer.Recognize(look.cloud, look.frame.frame.X_WC, look.frame.frame.rgb_intrinsics);
-}
-
-// Segments (by id) holding at least `min_pixels` pixels of `label`.
-std::vector<int> SegmentsOn(const RecognitionResult& result, const std::vector<std::uint16_t>& labels,
-                            std::uint16_t label, int min_pixels) {
-  std::map<int, int> count;
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] == label && result.segments_image[i] != 0) ++count[result.segments_image[i]];
-  }
-  std::vector<int> ids;
-  for (const auto& [id, n] : count) {
-    if (n >= min_pixels) ids.push_back(id);
-  }
-  return ids;
 }
 
 TEST(PartMergeTest, BowlSplitByItsRimIsOneObject) {
