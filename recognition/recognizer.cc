@@ -296,10 +296,23 @@ void Recognizer::SplitStackedObjects(const OrganizedCloud& cloud, const CameraIn
   cuts.erase(std::unique(cuts.begin(), cuts.end(),
                          [cell](double a, double b) { return b - a < 0.5 * cell; }),
              cuts.end());
+  // A cut: its parts by their cells and points (their pixels are gathered only for the cuts
+  // analysed in full) and the weaker part's geometric evidence.
   struct Trial {
-    double screen = 0.0;  // the weaker part's geometric evidence
-    double height = 0.0;
-    std::vector<ObjectSegment> segments;
+    double screen = 0.0;
+    ObjectSegment below, above;
+  };
+  const auto cells_only = [&](std::vector<int> cells, double base_height_m) {
+    ObjectSegment part;
+    for (int c : cells) part.point_count += cs->octree.cell(c).point_count;
+    part.cells = std::move(cells);
+    part.base_height_m = base_height_m;
+    return part;
+  };
+  const auto shape_evidence = [&](const ObjectSegment& part) {
+    return GeometricEvidence(*models_,
+                             ComputeGeometricFeatures(cs->octree, part,
+                                                      Raised(cs->context, part.base_height_m)));
   };
   for (bool cut = true; cut;) {
     cut = false;
@@ -324,28 +337,14 @@ void Recognizer::SplitStackedObjects(const OrganizedCloud& cloud, const CameraIn
             static_cast<int>(upper.size()) < params_.split_min_part_cells) {
           continue;
         }
-        // The parts in the list in place of the whole: the lower at s, the upper last.
         Trial trial;
-        trial.height = height;
-        trial.segments = segments;
-        ObjectSegment& below = trial.segments[s];
-        below = SegmentOfCells(cs->octree, cloud, std::move(lower));
-        below.id = segments[s].id;
-        below.base_height_m = base;
-        ObjectSegment above = SegmentOfCells(cs->octree, cloud, std::move(upper));
-        above.id = static_cast<int>(segments.size()) + 1;
-        above.base_height_m = base + height;
-        if (below.point_count < params_.split_min_part_points ||
-            above.point_count < params_.split_min_part_points) {
+        trial.below = cells_only(std::move(lower), base);
+        trial.above = cells_only(std::move(upper), base + height);
+        if (trial.below.point_count < params_.split_min_part_points ||
+            trial.above.point_count < params_.split_min_part_points) {
           continue;
         }
-        const auto shape_evidence = [&](const ObjectSegment& part) {
-          return GeometricEvidence(
-              *models_, ComputeGeometricFeatures(cs->octree, part,
-                                                 Raised(cs->context, part.base_height_m)));
-        };
-        trial.screen = std::min(shape_evidence(below), shape_evidence(above));
-        trial.segments.push_back(std::move(above));
+        trial.screen = std::min(shape_evidence(trial.below), shape_evidence(trial.above));
         trials.push_back(std::move(trial));
       }
       std::stable_sort(trials.begin(), trials.end(),
@@ -356,17 +355,27 @@ void Recognizer::SplitStackedObjects(const OrganizedCloud& cloud, const CameraIn
       double best = -std::numeric_limits<double>::infinity();
       std::vector<ObjectSegment> best_segments;
       for (Trial& trial : trials) {
-        const int upper = static_cast<int>(trial.segments.size()) - 1;
-        const double weaker = std::min(
-            BestEvidence(Analyse(cloud, K, environment, *cs, trial.segments,
-                                 static_cast<int>(s))),
-            BestEvidence(Analyse(cloud, K, environment, *cs, trial.segments,
-                                 upper)));
-        if (weaker >= params_.split_min_part_evidence &&
-            weaker >= whole + params_.split_evidence_gain && weaker > best) {
-          best = weaker;
-          best_segments = std::move(trial.segments);
-        }
+        // The parts in the list in place of the whole: the lower at s, the upper last.
+        std::vector<ObjectSegment> parts = segments;
+        parts[s] = SegmentOfCells(cs->octree, cloud, std::move(trial.below.cells));
+        parts[s].id = segments[s].id;
+        parts[s].base_height_m = trial.below.base_height_m;
+        parts.push_back(SegmentOfCells(cs->octree, cloud, std::move(trial.above.cells)));
+        parts.back().id = static_cast<int>(segments.size()) + 1;
+        parts.back().base_height_m = trial.above.base_height_m;
+        // The weaker part decides: the lower is analysed first, the upper only if it passes.
+        const auto passes = [&](double evidence) {
+          return evidence >= params_.split_min_part_evidence &&
+                 evidence >= whole + params_.split_evidence_gain && evidence > best;
+        };
+        const double below =
+            BestEvidence(Analyse(cloud, K, environment, *cs, parts, static_cast<int>(s)));
+        if (!passes(below)) continue;
+        const double above = BestEvidence(
+            Analyse(cloud, K, environment, *cs, parts, static_cast<int>(parts.size()) - 1));
+        if (!passes(above)) continue;
+        best = std::min(below, above);
+        best_segments = std::move(parts);
       }
       if (best_segments.empty()) continue;
       // Accepted: renumber by decreasing point count and analyse the context's segments again
