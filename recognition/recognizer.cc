@@ -127,6 +127,10 @@ bool RecognizerParams::IsValid(std::string* error) const {
     if (error != nullptr) *error = "merge_evidence_tolerance: must be at least 0";
     return false;
   }
+  if (std::isnan(merge_min_union_evidence)) {
+    if (error != nullptr) *error = "merge_min_union_evidence: must be a number";
+    return false;
+  }
   if (!std::isfinite(split_min_part_evidence)) {
     if (error != nullptr) *error = "split_min_part_evidence: must be finite";
     return false;
@@ -265,7 +269,8 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         };
         const double stronger = std::max(evidence(occluded), evidence(occluder));
         if (trial.best_model != model ||
-            evidence(trial) < stronger - params_.merge_evidence_tolerance) {
+            evidence(trial) < stronger - params_.merge_evidence_tolerance ||
+            evidence(trial) < params_.merge_min_union_evidence) {
           rejected.insert(pair);
           continue;
         }

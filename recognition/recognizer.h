@@ -35,6 +35,12 @@ struct RecognizerParams {
   // the cup 2 cm off its centre. 1, ln 10 and 5 all join it, and gave the same tuning views and
   // scenarios (docs/recognition.md).
   double merge_evidence_tolerance = 2.302585092994046;
+  // And the union must be explained: its evidence at least this. Without it, on mOSD (whose
+  // objects no model knows) real stacked boxes that both best-matched one bench box were joined
+  // at evidence far below 0 (181 objects found by the front end, 178 with models; 181 with this
+  // floor). Chosen on the tuning seeds 3 and 5 and all 53 mOSD scenes (docs/recognition.md,
+  // "Parts of one object, joined by their models").
+  double merge_min_union_evidence = 0.0;
   // With models: stacked objects that the segmentation left as one segment (flush sides, one
   // colour) are cut apart where the models say so. A segment that no model explains (its best
   // evidence, the log of equation (1)'s ratio, below split_max_whole_evidence) is tried cut

@@ -4,6 +4,8 @@
 // the bowl. In the cluttered room no segment may come to span two objects.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -11,14 +13,19 @@
 #include <gtest/gtest.h>
 
 #include "errand/scenario.h"
+#include "recognition/cloud_io.h"
 #include "recognition/feature_models.h"
+#include "recognition/mosd.h"
 #include "recognition/recognizer.h"
+#include "recognition/segmentation_score.h"
 #include "sim/test_bench.h"
 #include "tests/training/view_helpers.h"
 #include "training/solo_views.h"
 
 namespace cogrec::training {
 namespace {
+
+namespace fs = std::filesystem;
 
 using recognition::RecognitionResult;
 using recognition::Recognizer;
@@ -138,6 +145,40 @@ TEST(PartMergeTest, NoSegmentSpansTwoObjectsInTheRoom) {
                                      << " at base " << base.x_m << ", " << base.y_m;
       }
     }
+  }
+}
+
+// Real stacked boxes that no model knows (mOSD learn21 and learn23, three boxes each): the front
+// end finds all three; the merge used to join two of them, which best-matched one bench box, at
+// an evidence far below 0. A union must be explained (merge_min_union_evidence), so they stay
+// apart.
+TEST(PartMergeTest, RealBoxesNoModelExplainsStayApart) {
+  const fs::path learn = fs::path(COGREC_SOURCE_DIR) / ".." / "shared" / "data" / "mOSD" / "learn";
+  if (!fs::is_directory(learn)) {
+    GTEST_SKIP() << learn.string() << " not found: the real scenes are not beside the tree";
+  }
+  const recognition::ObjectModelSet models =
+      recognition::ReadObjectModels(errand::DefaultObjectModelsPath());
+  RecognizerParams unexplained_unions;
+  unexplained_unions.merge_min_union_evidence = -std::numeric_limits<double>::infinity();
+  for (const char* scene : {"learn21", "learn23"}) {
+    const fs::path file = learn / (std::string(scene) + ".pcd");
+    const recognition::OrganizedCloud cloud = recognition::LoadOrganizedPcd(file.string());
+    const std::vector<int> truth =
+        recognition::MosdObjectOfPixel(recognition::LoadPcdUintField(file.string(), "label"));
+    const auto score = [&](const RecognizerParams& params) {
+      const Recognizer recognizer(params, models);
+      std::vector<std::vector<int>> segments;
+      for (const auto& context : recognizer.Recognize(cloud, std::nullopt, std::nullopt).front_end) {
+        for (const auto& segment : context.segments) segments.push_back(segment.pixels);
+      }
+      return recognition::ScoreSegmentation(truth, segments, {});
+    };
+    const recognition::SegmentationScore now = score({});
+    EXPECT_EQ(now.found, now.objects) << scene;
+    EXPECT_EQ(now.glued, 0) << scene;
+    EXPECT_GE(score(unexplained_unions).glued, 1)
+        << scene << " no longer shows the merge's glue: choose another scene";
   }
 }
 
