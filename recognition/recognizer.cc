@@ -46,12 +46,17 @@ std::vector<ObjectSegment> WithPartsJoined(const std::vector<ObjectSegment>& seg
   return out;
 }
 
-// Evidence (equation (1)'s log ratio) of an analysed segment for its best model; -infinity when
-// it has none or the evidence is undefined.
+// Evidence (equation (1)'s log ratio) of an analysed segment for `model`; -infinity when the
+// evidence is undefined (floored likelihoods keep it finite otherwise).
+double EvidenceFor(int model, const RecognizedObject& object) {
+  const double e = EvidenceLogRatio(model, object.likelihoods);
+  return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
+}
+
+// EvidenceFor its best model; -infinity when it has none.
 double BestEvidence(const RecognizedObject& object) {
   if (object.best_model < 0) return -std::numeric_limits<double>::infinity();
-  const double e = EvidenceLogRatio(object.best_model, object.likelihoods);
-  return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
+  return EvidenceFor(object.best_model, object);
 }
 
 // The segment made of `cells` of the octree: their pixels (sorted) and the points' mean.
@@ -261,12 +266,8 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
         const RecognizedObject trial =
             Analyse(cloud, K, environment, *cs, joined, static_cast<int>(joined.size()) - 1);
         // The union must explain the pixels about as well as the better part alone: compared by
-        // the evidence, since posteriors near 1 round to 1 for parts and union alike. (Floored
-        // likelihoods keep it finite; an undefined one counts as no evidence at all.)
-        auto evidence = [model](const RecognizedObject& o) {
-          const double e = EvidenceLogRatio(model, o.likelihoods);
-          return std::isnan(e) ? -std::numeric_limits<double>::infinity() : e;
-        };
+        // the evidence, since posteriors near 1 round to 1 for parts and union alike.
+        auto evidence = [model](const RecognizedObject& o) { return EvidenceFor(model, o); };
         const double stronger = std::max(evidence(occluded), evidence(occluder));
         if (trial.best_model != model ||
             evidence(trial) < stronger - params_.merge_evidence_tolerance ||
@@ -462,12 +463,14 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& input,
       analysed[c].push_back(
           Analyse(cloud, K, result.environment, cs, cs.segments, static_cast<int>(s), &analysis_ms));
     }
-    if (models_ && params_.merge_parts_of_one_object) {
+    if (models_) {
       start = Clock::now();
-      MergePartsOfOneObject(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
-    }
-    if (models_ && params_.split_stacked_objects) {
-      SplitStackedObjects(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
+      if (params_.merge_parts_of_one_object) {
+        MergePartsOfOneObject(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
+      }
+      if (params_.split_stacked_objects) {
+        SplitStackedObjects(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
+      }
       result.timings[kFusion].ms += MsSince(start);
     }
   }
