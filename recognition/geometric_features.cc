@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
-#include <set>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -46,6 +46,12 @@ std::pair<double, double> RectangleSides(const Polygon& hull) {
   const Rectangle2d r = MinAreaRectangle(hull);
   return {std::min(r.along_m, r.across_m), std::max(r.along_m, r.across_m)};
 }
+
+struct ColumnHash {
+  std::size_t operator()(const std::pair<long, long>& column) const {
+    return std::hash<long>()(column.first) * 1000003u ^ std::hash<long>()(column.second);
+  }
+};
 
 std::pair<long, long> ColumnKey(const Eigen::Vector3d& p, double cell_size_m) {
   return {static_cast<long>(std::floor(p.x() / cell_size_m)),
@@ -102,14 +108,17 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
   f.height_m = top_z;
 
   Polygon top_xy, middle_xy, all_xy;
-  std::set<std::pair<long, long>> top_columns;
-  std::vector<std::pair<std::pair<long, long>, double>> column_tops;
+  all_xy.reserve(cells_P.size());
+  std::vector<std::pair<long, long>> top_columns;
+  // Each occupied column's highest cell, by column (unordered first, then sorted once by key).
+  std::unordered_map<std::pair<long, long>, double, ColumnHash> column_top;
   for (const Eigen::Vector3d& p : cells_P) {
     all_xy.push_back(p.head<2>());
-    column_tops.emplace_back(ColumnKey(p, s), p.z());
+    const auto [it, added] = column_top.try_emplace(ColumnKey(p, s), p.z());
+    if (!added) it->second = std::max(it->second, p.z());
     if (p.z() >= top_z - params.top_layer_cells * s) {
       top_xy.push_back(p.head<2>());
-      top_columns.insert(ColumnKey(p, s));
+      top_columns.push_back(ColumnKey(p, s));
     }
     if (std::abs(p.z() - 0.5 * f.height_m) <= params.middle_layer_cells * s) {
       middle_xy.push_back(p.head<2>());
@@ -130,18 +139,18 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
   }
   f.circle_surface = static_cast<double>(outside) / static_cast<double>(all_xy.size());
 
-  // Mean column height over the occupied columns, each to its highest cell.
+  // Mean column height over the occupied columns, each to its highest cell (summed in the
+  // columns' order, so that the sum does not depend on the order of the cells).
+  std::vector<std::pair<std::pair<long, long>, double>> column_tops(column_top.begin(),
+                                                                    column_top.end());
   std::sort(column_tops.begin(), column_tops.end());
   double height_sum = 0.0;
-  int columns = 0;
-  for (std::size_t i = 0; i < column_tops.size(); ++i) {
-    if (i + 1 < column_tops.size() && column_tops[i + 1].first == column_tops[i].first) continue;
-    height_sum += column_tops[i].second;
-    ++columns;
-  }
+  for (const auto& [column, top] : column_tops) height_sum += top;
+  const int columns = static_cast<int>(column_tops.size());
   f.volume_m3 = PolygonArea(ConvexHull(all_xy)) * std::max(0.0, height_sum / columns);
 
   // Grid squares whose centres lie in the top hull, and how many of them hold a top cell.
+  std::sort(top_columns.begin(), top_columns.end());
   if (top_hull.size() >= 3) {
     Eigen::Vector2d lo = top_hull.front(), hi = top_hull.front();
     for (const Eigen::Vector2d& p : top_hull) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -150,7 +159,9 @@ GeometricFeatures ComputeGeometricFeatures(std::span<const Eigen::Vector3d> cell
       for (long y = static_cast<long>(std::floor(lo.y() / s)); y * s <= hi.y(); ++y) {
         if (!ConvexContains(top_hull, {(x + 0.5) * s, (y + 0.5) * s})) continue;
         ++inside;
-        if (top_columns.count({x, y}) > 0) ++occupied;
+        if (std::binary_search(top_columns.begin(), top_columns.end(), std::pair{x, y})) {
+          ++occupied;
+        }
       }
     }
     if (inside > 0) f.concave_index = 1.0 - static_cast<double>(occupied) / inside;
