@@ -2,6 +2,7 @@
 // against ground truth, per kind of scene.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -74,25 +75,74 @@ std::map<std::string, double*> SettableParams(recognition::FrontEndParams* p) {
           {"segmentation.occlusion_margin_m", &p->segmentation.occlusion_margin_m}};
 }
 
-// The shipped front-end parameters with each --set NAME=VALUE applied.
-recognition::FrontEndParams ParamsWithOverrides(const std::vector<std::string>& sets) {
-  recognition::FrontEndParams params;
-  const std::map<std::string, double*> settable = SettableParams(&params);
+// The recognizer's own parameters --set may change (with --models only): the part merge and
+// the cuts. Flags take 0 or 1, counts whole numbers.
+struct RecognizerSettable {
+  std::map<std::string, double*> numbers;
+  std::map<std::string, bool*> flags;
+  std::map<std::string, int*> counts;
+};
+RecognizerSettable SettableRecognizerParams(recognition::RecognizerParams* p) {
+  return {{{"merge_evidence_tolerance", &p->merge_evidence_tolerance},
+           {"merge_min_union_evidence", &p->merge_min_union_evidence},
+           {"split_max_whole_evidence", &p->split_max_whole_evidence},
+           {"split_min_part_evidence", &p->split_min_part_evidence},
+           {"split_evidence_gain", &p->split_evidence_gain},
+           {"split_min_side_shape_evidence", &p->split_min_side_shape_evidence},
+           {"split_side_step_m", &p->split_side_step_m},
+           {"split_min_side_part_evidence", &p->split_min_side_part_evidence}},
+          {{"merge_parts_of_one_object", &p->merge_parts_of_one_object},
+           {"split_stacked_objects", &p->split_stacked_objects},
+           {"split_touching_objects", &p->split_touching_objects}},
+          {{"split_min_part_cells", &p->split_min_part_cells},
+           {"split_min_part_points", &p->split_min_part_points},
+           {"split_screened_cuts", &p->split_screened_cuts}}};
+}
+
+// The shipped recognizer parameters (front end included) with each --set NAME=VALUE applied;
+// `with_models` says whether the recognizer's own ones may be set.
+recognition::RecognizerParams ParamsWithOverrides(const std::vector<std::string>& sets,
+                                                  bool with_models) {
+  recognition::RecognizerParams params;
+  const std::map<std::string, double*> settable = SettableParams(&params.front_end);
+  const RecognizerSettable own = SettableRecognizerParams(&params);
   for (const std::string& set : sets) {
     const std::size_t eq = set.find('=');
     const std::string name = set.substr(0, eq);
-    const auto it = settable.find(name);
-    if (eq == std::string::npos || it == settable.end()) {
+    const bool is_own = own.numbers.count(name) + own.flags.count(name) + own.counts.count(name);
+    if (eq == std::string::npos || (!settable.count(name) && !is_own)) {
       std::string names;
       for (const auto& [known, value] : settable) names += (names.empty() ? "" : ", ") + known;
+      names += "; with --models also";
+      for (const auto& [known, value] : own.numbers) names += " " + known;
+      for (const auto& [known, value] : own.flags) names += " " + known;
+      for (const auto& [known, value] : own.counts) names += " " + known;
       throw InputError("--set " + set + ": expected NAME=VALUE with NAME one of " + names);
     }
+    if (is_own && !with_models) {
+      throw InputError("--set " + set + ": " + name +
+                       " is the recognizer's, which runs with --models only");
+    }
+    double value = 0.0;
     try {
       std::size_t used = 0;
-      *it->second = std::stod(set.substr(eq + 1), &used);
+      value = std::stod(set.substr(eq + 1), &used);
       if (used != set.size() - eq - 1) throw std::invalid_argument("trailing characters");
     } catch (const std::exception&) {
       throw InputError("--set " + set + ": the value is not a number");
+    }
+    if (settable.count(name)) {
+      *settable.at(name) = value;
+    } else if (own.numbers.count(name)) {
+      *own.numbers.at(name) = value;
+    } else if (own.flags.count(name)) {
+      if (value != 0.0 && value != 1.0) throw InputError("--set " + set + ": give 0 or 1");
+      *own.flags.at(name) = value == 1.0;
+    } else {
+      if (value != std::floor(value) || std::abs(value) > 1e9) {
+        throw InputError("--set " + set + ": give a whole number");
+      }
+      *own.counts.at(name) = static_cast<int>(value);
     }
   }
   std::string error;
@@ -243,7 +293,9 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     throw InputError("give the scenes to score: --mosd PATH (real scenes) or --rendered N");
   }
   if (!flags.json.empty()) CheckJsonFolder(flags.json);
-  const recognition::FrontEndParams front_params = ParamsWithOverrides(flags.set);
+  const recognition::RecognizerParams recognizer_params =
+      ParamsWithOverrides(flags.set, !flags.models.empty());
+  const recognition::FrontEndParams& front_params = recognizer_params.front_end;
   // Without models the front end's segments are scored; with them the recognizer's, after the
   // parts it joins and the stacks it cuts by the models' evidence.
   std::optional<recognition::Recognizer> recognizer;
@@ -251,8 +303,6 @@ int RunEvaluateSegmentation(const EvaluateSegmentationFlags& flags) {
     if (!fs::is_regular_file(flags.models)) {
       throw InputError("--models " + flags.models + ": no such file");
     }
-    recognition::RecognizerParams recognizer_params;
-    recognizer_params.front_end = front_params;
     recognizer.emplace(recognizer_params, recognition::ReadObjectModels(flags.models));
   }
   const training::ClutterSegmenter segmenter =
@@ -349,8 +399,9 @@ Action AddEvaluateSegmentationCommand(CLI::App* command) {
       .ShowDefault()
       .Sets("min_iou");
   options->Repeated("--set", &flags->set,
-                    "Change one front-end parameter, NAME=VALUE (such as "
-                    "segmentation.max_occluded_gap_m=0), to compare settings; repeatable");
+                    "Change one parameter, NAME=VALUE (such as segmentation.max_occluded_gap_m=0; "
+                    "with --models also the recognizer's merge and cuts, such as "
+                    "split_touching_objects=0), to compare settings; repeatable");
   options->Switch("--per-scene", &flags->per_scene,
                   "Also print one line a scene, with its glued objects (each and the object its "
                   "segment holds most of, by name in rendered views)");

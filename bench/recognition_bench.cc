@@ -90,6 +90,8 @@ BENCHMARK(BM_ClassicPclPipeline)->Unit(benchmark::kMillisecond);
 // models, so no object is classified. BM_Recognize/total_with_models/<frame>: the same with the
 // build's trained object models and the yellow cup as target, so fusion (SIFT matching against
 // every model's bank, the geometric and colour likelihoods, equation (1)) is timed too.
+// BM_Recognize/with_models_no_cuts/<frame>: with models, the stack and side cuts off, to show in
+// the same run what trying the cuts costs.
 namespace cogrec::recognition {
 namespace {
 
@@ -112,7 +114,7 @@ const RecognizerInput* RoomFrame() {
   return input.get();
 }
 
-void BM_RecognizeTotal(benchmark::State& state, bool room, bool with_models) {
+void BM_RecognizeTotal(benchmark::State& state, bool room, bool with_models, bool cuts = true) {
   RecognizerInput mosd;
   const RecognizerInput* input = nullptr;
   if (room) {
@@ -132,7 +134,10 @@ void BM_RecognizeTotal(benchmark::State& state, bool room, bool with_models) {
       return;
     }
   }
-  const Recognizer recognizer({}, models, with_models ? "yellow_cup" : "");
+  RecognizerParams params;
+  params.split_stacked_objects = cuts;
+  params.split_touching_objects = cuts;
+  const Recognizer recognizer(params, models, with_models ? "yellow_cup" : "");
   std::map<std::string, double> stage_ms;
   for (auto _ : state) {
     const RecognitionResult result = recognizer.Recognize(input->cloud, input->X_WC, input->intrinsics);
@@ -153,6 +158,12 @@ BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd_models, false, true)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RecognizeTotal, room_models, true, true)
     ->Name("BM_Recognize/total_with_models/room")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RecognizeTotal, mosd_no_cuts, false, true, false)
+    ->Name("BM_Recognize/with_models_no_cuts/mosd")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RecognizeTotal, room_no_cuts, true, true, false)
+    ->Name("BM_Recognize/with_models_no_cuts/room")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/input_error.h"
 #include "recognition/colour_features.h"
 #include "recognition/feature_models.h"
@@ -142,6 +144,18 @@ bool RecognizerParams::IsValid(std::string* error) const {
   }
   if (!(split_evidence_gain >= 0.0 && std::isfinite(split_evidence_gain))) {
     if (error != nullptr) *error = "split_evidence_gain: must be at least 0";
+    return false;
+  }
+  if (!(split_side_step_m > 0.0 && std::isfinite(split_side_step_m))) {
+    if (error != nullptr) *error = "split_side_step_m: must be a positive length";
+    return false;
+  }
+  if (!std::isfinite(split_min_side_part_evidence)) {
+    if (error != nullptr) *error = "split_min_side_part_evidence: must be finite";
+    return false;
+  }
+  if (std::isnan(split_min_side_shape_evidence)) {
+    if (error != nullptr) *error = "split_min_side_shape_evidence: must be a number";
     return false;
   }
   if (std::isnan(split_max_whole_evidence)) {
@@ -291,96 +305,190 @@ void Recognizer::MergePartsOfOneObject(const OrganizedCloud& cloud, const Camera
   }
 }
 
-void Recognizer::SplitStackedObjects(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                                     const FrameEnvironment& environment, ContextSegments* cs,
-                                     std::vector<RecognizedObject>* objects) const {
+namespace {
+
+// A cut of one segment into two parts, by their cells and points (their pixels are gathered only
+// for the cuts analysed in full), with the weaker part's geometric evidence.
+struct CutTrial {
+  double screen = 0.0;
+  ObjectSegment first, second;
+  bool side = false;  // a side cut (upright), else a stack cut
+};
+
+// The split_screened_cuts best of `trials` by their screen (the first of equals kept first).
+std::vector<CutTrial> BestScreened(std::vector<CutTrial> trials, const RecognizerParams& params) {
+  std::stable_sort(trials.begin(), trials.end(),
+                   [](const CutTrial& a, const CutTrial& b) { return a.screen > b.screen; });
+  if (static_cast<int>(trials.size()) > params.split_screened_cuts) {
+    trials.resize(params.split_screened_cuts);
+  }
+  return trials;
+}
+
+// Builds and screens cuts of one segment of a context.
+class CutScreen {
+ public:
+  CutScreen(const ContextSegments& cs, const ObjectModelSet& models,
+            const RecognizerParams& params)
+      : cs_(cs), models_(models), params_(params) {}
+
+  // The trial with `first` and `second` as parts, standing at the given heights; nullopt when a
+  // part is too small or its shape's evidence is below `floor`.
+  std::optional<CutTrial> Trial(std::vector<int> first, double first_base, std::vector<int> second,
+                                double second_base,
+                                double floor = -std::numeric_limits<double>::infinity()) const {
+    const int min_cells = params_.split_min_part_cells;
+    if (static_cast<int>(first.size()) < min_cells ||
+        static_cast<int>(second.size()) < min_cells) {
+      return std::nullopt;
+    }
+    CutTrial trial;
+    trial.first = CellsOnly(std::move(first), first_base);
+    trial.second = CellsOnly(std::move(second), second_base);
+    if (trial.first.point_count < params_.split_min_part_points ||
+        trial.second.point_count < params_.split_min_part_points) {
+      return std::nullopt;
+    }
+    const double first_evidence = ShapeEvidence(trial.first);
+    if (first_evidence < floor) return std::nullopt;
+    trial.screen = std::min(first_evidence, ShapeEvidence(trial.second));
+    if (trial.screen < floor) return std::nullopt;
+    return trial;
+  }
+
+ private:
+  ObjectSegment CellsOnly(std::vector<int> cells, double base_height_m) const {
+    ObjectSegment part;
+    for (int c : cells) part.point_count += cs_.octree.cell(c).point_count;
+    part.cells = std::move(cells);
+    part.base_height_m = base_height_m;
+    return part;
+  }
+  double ShapeEvidence(const ObjectSegment& part) const {
+    const Context context = Raised(cs_.context, part.base_height_m);
+    return GeometricEvidence(models_, ComputeGeometricFeatures(cs_.octree, part, context));
+  }
+
+  const ContextSegments& cs_;
+  const ObjectModelSet& models_;
+  const RecognizerParams& params_;
+};
+
+// Stack cuts: across the segment at each model's body height above what it stands on; the part
+// below first.
+std::vector<CutTrial> StackCuts(const ContextSegments& cs, const ObjectSegment& segment,
+                                const ObjectModelSet& models, const CutScreen& screen,
+                                const RecognizerParams& params) {
   // Where a lower object's top may be: each model's body height, once within half a cell.
-  const double cell = cs->octree.params().cell_size_m;
+  const double cell = cs.octree.params().cell_size_m;
   std::vector<double> cuts;
-  for (const ObjectModel& model : models_->objects) cuts.push_back(model.geometric[0].mean);
+  for (const ObjectModel& model : models.objects) cuts.push_back(model.geometric[0].mean);
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end(),
                          [cell](double a, double b) { return b - a < 0.5 * cell; }),
              cuts.end());
-  // A cut: its parts by their cells and points (their pixels are gathered only for the cuts
-  // analysed in full) and the weaker part's geometric evidence.
-  struct Trial {
-    double screen = 0.0;
-    ObjectSegment below, above;
-  };
-  const auto cells_only = [&](std::vector<int> cells, double base_height_m) {
-    ObjectSegment part;
-    for (int c : cells) part.point_count += cs->octree.cell(c).point_count;
-    part.cells = std::move(cells);
-    part.base_height_m = base_height_m;
-    return part;
-  };
-  const auto shape_evidence = [&](const ObjectSegment& part) {
-    return GeometricEvidence(*models_,
-                             ComputeGeometricFeatures(cs->octree, part,
-                                                      Raised(cs->context, part.base_height_m)));
-  };
+  const double base = segment.base_height_m;
+  std::vector<double> heights;
+  for (int c : segment.cells) {
+    heights.push_back(cs.context.HeightOf(cs.octree.cell(c).mean_C.cast<double>()) - base);
+  }
+  std::vector<CutTrial> trials;
+  for (double height : cuts) {
+    std::vector<int> lower, upper;
+    for (std::size_t i = 0; i < heights.size(); ++i) {
+      (heights[i] < height ? lower : upper).push_back(segment.cells[i]);
+    }
+    if (auto trial = screen.Trial(std::move(lower), base, std::move(upper), base + height)) {
+      trials.push_back(std::move(*trial));
+    }
+  }
+  return BestScreened(std::move(trials), params);
+}
+
+// Side cuts: upright planes across the long axis of the segment's footprint (two objects side
+// by side), split_side_step_m apart; both parts stand where the segment stands.
+std::vector<CutTrial> SideCuts(const ContextSegments& cs, const ObjectSegment& segment,
+                               const CutScreen& screen, const RecognizerParams& params) {
+  const std::size_t n = segment.cells.size();
+  if (n < 2) return {};
+  std::vector<Eigen::Vector2d> xy;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int c : segment.cells) {
+    xy.push_back(cs.context.ToPlaneFrame(cs.octree.cell(c).mean_C.cast<double>()).head<2>());
+    mean += xy.back();
+  }
+  mean /= static_cast<double>(n);
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : xy) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  const Eigen::Vector2d axis = solver.eigenvectors().col(1);  // the largest eigenvalue's
+  std::vector<double> along(n);
+  for (std::size_t i = 0; i < n; ++i) along[i] = axis.dot(xy[i] - mean);
+  const auto [lo, hi] = std::minmax_element(along.begin(), along.end());
+  const double step = params.split_side_step_m;
+  std::vector<CutTrial> trials;
+  for (double at = *lo + step; at < *hi; at += step) {
+    std::vector<int> first, second;
+    for (std::size_t i = 0; i < n; ++i) {
+      (along[i] < at ? first : second).push_back(segment.cells[i]);
+    }
+    if (auto trial = screen.Trial(std::move(first), segment.base_height_m, std::move(second),
+                                  segment.base_height_m, params.split_min_side_shape_evidence)) {
+      trial->side = true;
+      trials.push_back(std::move(*trial));
+    }
+  }
+  return BestScreened(std::move(trials), params);
+}
+
+}  // namespace
+
+void Recognizer::CutUnexplainedSegments(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                                        const FrameEnvironment& environment, ContextSegments* cs,
+                                        std::vector<RecognizedObject>* objects) const {
+  const CutScreen screen(*cs, *models_, params_);
   for (bool cut = true; cut;) {
     cut = false;
     std::vector<ObjectSegment>& segments = cs->segments;
     for (std::size_t s = 0; s < segments.size() && !cut; ++s) {
       const double whole = BestEvidence((*objects)[s]);
       if (!(whole < params_.split_max_whole_evidence)) continue;
-      // Heights above what the segment stands on.
-      const double base = segments[s].base_height_m;
-      std::vector<double> heights;
-      for (int c : segments[s].cells) {
-        heights.push_back(cs->context.HeightOf(cs->octree.cell(c).mean_C.cast<double>()) - base);
+      // Every cut screened by the parts' shapes alone (cheap); the best few of each kind
+      // analysed in full.
+      std::vector<CutTrial> trials;
+      if (params_.split_stacked_objects) {
+        trials = StackCuts(*cs, segments[s], *models_, screen, params_);
       }
-      // Every cut screened by the parts' shapes alone (cheap); the best few analysed in full.
-      std::vector<Trial> trials;
-      for (double height : cuts) {
-        std::vector<int> lower, upper;
-        for (std::size_t i = 0; i < heights.size(); ++i) {
-          (heights[i] < height ? lower : upper).push_back(segments[s].cells[i]);
+      if (params_.split_touching_objects) {
+        for (CutTrial& trial : SideCuts(*cs, segments[s], screen, params_)) {
+          trials.push_back(std::move(trial));
         }
-        if (static_cast<int>(lower.size()) < params_.split_min_part_cells ||
-            static_cast<int>(upper.size()) < params_.split_min_part_cells) {
-          continue;
-        }
-        Trial trial;
-        trial.below = cells_only(std::move(lower), base);
-        trial.above = cells_only(std::move(upper), base + height);
-        if (trial.below.point_count < params_.split_min_part_points ||
-            trial.above.point_count < params_.split_min_part_points) {
-          continue;
-        }
-        trial.screen = std::min(shape_evidence(trial.below), shape_evidence(trial.above));
-        trials.push_back(std::move(trial));
-      }
-      std::stable_sort(trials.begin(), trials.end(),
-                       [](const Trial& a, const Trial& b) { return a.screen > b.screen; });
-      if (static_cast<int>(trials.size()) > params_.split_screened_cuts) {
-        trials.resize(params_.split_screened_cuts);
       }
       double best = -std::numeric_limits<double>::infinity();
       std::vector<ObjectSegment> best_segments;
-      for (Trial& trial : trials) {
-        // The parts in the list in place of the whole: the lower at s, the upper last.
+      for (CutTrial& trial : trials) {
+        const double part_floor = trial.side ? params_.split_min_side_part_evidence
+                                             : params_.split_min_part_evidence;
+        // The parts in the list in place of the whole: the first at s, the second last.
         std::vector<ObjectSegment> parts = segments;
-        parts[s] = SegmentOfCells(cs->octree, cloud, std::move(trial.below.cells));
+        parts[s] = SegmentOfCells(cs->octree, cloud, std::move(trial.first.cells));
         parts[s].id = segments[s].id;
-        parts[s].base_height_m = trial.below.base_height_m;
-        parts.push_back(SegmentOfCells(cs->octree, cloud, std::move(trial.above.cells)));
+        parts[s].base_height_m = trial.first.base_height_m;
+        parts.push_back(SegmentOfCells(cs->octree, cloud, std::move(trial.second.cells)));
         parts.back().id = static_cast<int>(segments.size()) + 1;
-        parts.back().base_height_m = trial.above.base_height_m;
-        // The weaker part decides: the lower is analysed first, the upper only if it passes.
+        parts.back().base_height_m = trial.second.base_height_m;
+        // The weaker part decides: the first is analysed first, the second only if it passes.
         const auto passes = [&](double evidence) {
-          return evidence >= params_.split_min_part_evidence &&
+          return evidence >= part_floor &&
                  evidence >= whole + params_.split_evidence_gain && evidence > best;
         };
-        const double below =
+        const double first =
             BestEvidence(Analyse(cloud, K, environment, *cs, parts, static_cast<int>(s)));
-        if (!passes(below)) continue;
-        const double above = BestEvidence(
+        if (!passes(first)) continue;
+        const double second = BestEvidence(
             Analyse(cloud, K, environment, *cs, parts, static_cast<int>(parts.size()) - 1));
-        if (!passes(above)) continue;
-        best = std::min(below, above);
+        if (!passes(second)) continue;
+        best = std::min(first, second);
         best_segments = std::move(parts);
       }
       if (best_segments.empty()) continue;
@@ -468,8 +576,8 @@ RecognitionResult Recognizer::Recognize(const OrganizedCloud& input,
       if (params_.merge_parts_of_one_object) {
         MergePartsOfOneObject(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
       }
-      if (params_.split_stacked_objects) {
-        SplitStackedObjects(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
+      if (params_.split_stacked_objects || params_.split_touching_objects) {
+        CutUnexplainedSegments(cloud, K, result.environment, &result.front_end[c], &analysed[c]);
       }
       result.timings[kFusion].ms += MsSince(start);
     }

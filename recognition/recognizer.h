@@ -53,6 +53,22 @@ struct RecognizerParams {
   // Chosen on the tuning seeds 3 and 5 (150 rendered views each, 30 an arrangement) and all 53
   // mOSD scenes (docs/recognition.md, "Stacks cut by the models").
   bool split_stacked_objects = true;
+  // Touching objects left as one segment (two cans side by side, a box against a bottle) are cut
+  // the same way, by upright planes across the long axis of the segment's footprint,
+  // split_side_step_m apart; both parts stand where the segment stands, and the same gain
+  // decides, with each part explained (evidence at least split_min_side_part_evidence). Only the
+  // side cuts whose parts' shapes alone have evidence at least split_min_side_shape_evidence are
+  // analysed in full. On the tuning seeds 3 and 5 and the 53 mOSD scenes: a shape floor of 0
+  // found 2 objects fewer than -2 (of 2193) and kept real scenes at the time they took without
+  // side cuts (-2: 1.8 times as long); the long axis alone found as many as 2 or 4 directions; a
+  // step of 1 cm found 1 more than 5 mm and 3 more than 2 cm, screening half as many cuts as
+  // 5 mm; a part floor of -2 (the stack cut's) cut a real box in a complex mOSD scene, -1 too, 0
+  // none, all three finding the same rendered objects (docs/recognition.md, "Touching objects
+  // cut by the models").
+  bool split_touching_objects = true;
+  double split_side_step_m = 0.01;
+  double split_min_side_part_evidence = 0.0;
+  double split_min_side_shape_evidence = 0.0;
   double split_max_whole_evidence = 0.0;
   // Below 0: in clutter an object's own model often has evidence a little below 0, the best
   // rival winning a few features; -2 cut no real mOSD object (whose objects no model knows),
@@ -159,10 +175,11 @@ class Recognizer {
                              const FrameEnvironment& environment, ContextSegments* cs,
                              std::vector<RecognizedObject>* objects) const;
 
-  // RecognizerParams::split_stacked_objects on one context's segments and their analyses.
-  void SplitStackedObjects(const OrganizedCloud& cloud, const CameraIntrinsics& K,
-                           const FrameEnvironment& environment, ContextSegments* cs,
-                           std::vector<RecognizedObject>* objects) const;
+  // RecognizerParams::split_stacked_objects and split_touching_objects on one context's segments
+  // and their analyses.
+  void CutUnexplainedSegments(const OrganizedCloud& cloud, const CameraIntrinsics& K,
+                              const FrameEnvironment& environment, ContextSegments* cs,
+                              std::vector<RecognizedObject>* objects) const;
 
   RecognizerParams params_;
   std::optional<ObjectModelSet> models_;

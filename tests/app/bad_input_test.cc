@@ -348,6 +348,16 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
        "^cogrec: --min-posterior: must be in \\[0, 1\\], got 1.5"},
       {"evaluate-segmentation rendered views negative",
        "evaluate-segmentation --rendered -2", "^cogrec: --rendered: must be at least 0, got -2"},
+      {"evaluate-segmentation recognizer setting without models",
+       "evaluate-segmentation --rendered 1 --set split_min_part_evidence=-3",
+       "^cogrec: --set split_min_part_evidence=-3: split_min_part_evidence is the recognizer's, "
+       "which runs with --models only"},
+      {"evaluate-segmentation switch set to 2",
+       "evaluate-segmentation --rendered 1 --models " + models + " --set split_touching_objects=2",
+       "^cogrec: --set split_touching_objects=2: give 0 or 1"},
+      {"evaluate-segmentation setting unknown",
+       "evaluate-segmentation --rendered 1 --set colour=1",
+       "^cogrec: --set colour=1: expected NAME=VALUE with NAME one of contexts\\."},
   };
   ASSERT_GE(rows.size(), 40u);
   for (const Row& row : rows) {

@@ -119,7 +119,7 @@ TEST_F(RecognizerTest, ATargetWithoutAModelIsAnInputError) {
   EXPECT_THROW(Recognizer({}, std::nullopt, "yellow_cup"), InputError);
 }
 
-TEST(RecognizerParamsTest, NamesTheStackCutSettingItRejects) {
+TEST(RecognizerParamsTest, NamesTheCutSettingItRejects) {
   const auto error_of = [](const RecognizerParams& params) {
     std::string error;
     EXPECT_FALSE(params.IsValid(&error));
@@ -133,6 +133,15 @@ TEST(RecognizerParamsTest, NamesTheStackCutSettingItRejects) {
   params = {};
   params.split_min_part_evidence = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(error_of(params), "split_min_part_evidence: must be finite");
+  params = {};
+  params.split_min_side_part_evidence = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(error_of(params), "split_min_side_part_evidence: must be finite");
+  params = {};
+  params.split_side_step_m = 0.0;
+  EXPECT_EQ(error_of(params), "split_side_step_m: must be a positive length");
+  params = {};
+  params.split_min_side_shape_evidence = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of(params), "split_min_side_shape_evidence: must be a number");
   params = {};
   params.split_screened_cuts = 0;
   EXPECT_EQ(error_of(params), "split_screened_cuts: must be at least 1");

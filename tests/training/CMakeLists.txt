@@ -7,6 +7,6 @@ cogrec_add_test(NAME sensor_models_agree_test SOURCES sensor_models_agree_test.c
   LIBS cogrec_training)
 cogrec_add_test(NAME clutter_views_test SOURCES clutter_views_test.cc
   LIBS cogrec_training LABELS slow)
-cogrec_add_test(NAME stack_split_test SOURCES stack_split_test.cc
+cogrec_add_test(NAME model_cut_test SOURCES model_cut_test.cc
   LIBS cogrec_training cogrec_errand LABELS slow)
-add_dependencies(stack_split_test object_models)
+add_dependencies(model_cut_test object_models)
