@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <random>
 
 #include "core/input_error.h"
@@ -210,19 +213,36 @@ std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& cont
   const OccupancyGrid2d& grid = *context.grid;
   const int stride = params.utility.coarse_stride;
   const double travel_cost = params.utility.travel_cost_per_m;
-  std::vector<double> best_score(cells.size(), -1e300), best_u(cells.size(), 0.0);
+  std::vector<double> best_score(cells.size(), -1e300);
   std::vector<int> best_configuration(cells.size(), -1);
   // Standing cells the base failed to reach are not ranked: the `count` best are all candidates.
   std::vector<bool> unreachable(cells.size(), false);
   for (int s : context.unreachable_standing) unreachable[s] = true;
-  std::vector<double> u;
+  // A cell is scored once; one that cannot reach the floor below is left unscored.
+  std::vector<bool> tried(cells.size(), false);
+  // The floor: the keep-th best score so far. A cell below it can neither be among the `count`
+  // best at the end nor among the refine_count best coarse cells, so its exact score is not
+  // needed (EvaluateBest bounds it instead).
+  const auto keep_best = static_cast<std::size_t>(std::max(count, params.utility.refine_count));
+  std::priority_queue<double, std::vector<double>, std::greater<>> kept;
+  auto floor = [&] {
+    return kept.size() < keep_best ? -std::numeric_limits<double>::infinity() : kept.top();
+  };
   auto evaluate = [&](int s) {
-    if (best_configuration[s] >= 0 || unreachable[s]) return;
-    evaluator.Evaluate(cells[s], &u);
-    const int q = static_cast<int>(std::max_element(u.begin(), u.end()) - u.begin());
-    best_configuration[s] = q;
-    best_u[s] = u[q];
-    best_score[s] = u[q] - travel_cost * cells[s].travel_m;
+    if (tried[s] || unreachable[s]) return;
+    tried[s] = true;
+    const double travel = travel_cost * cells[s].travel_m;
+    const UtilityEvaluator::Best best = evaluator.EvaluateBest(cells[s], floor() + travel);
+    if (best.configuration < 0) return;
+    best_configuration[s] = best.configuration;
+    best_score[s] = best.utility - travel;
+    kept.push(best_score[s]);
+    if (kept.size() > keep_best) kept.pop();
+  };
+  // Higher score first; equal scores in cell order, so that the ranking does not depend on which
+  // cells were left unscored.
+  auto higher = [&](int a, int b) {
+    return best_score[a] > best_score[b] || (best_score[a] == best_score[b] && a < b);
   };
   // Coarse pass, then full resolution around the best coarse cells.
   std::vector<int> coarse;
@@ -230,12 +250,11 @@ std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& cont
     const int ix = cells[s].grid_cell % grid.nx(), iy = cells[s].grid_cell / grid.nx();
     if (ix % stride == 0 && iy % stride == 0 && !unreachable[s]) {
       evaluate(s);
-      coarse.push_back(s);
+      if (best_configuration[s] >= 0) coarse.push_back(s);
     }
   }
   if (stride > 1) {
-    std::sort(coarse.begin(), coarse.end(),
-              [&](int a, int b) { return best_score[a] > best_score[b]; });
+    std::sort(coarse.begin(), coarse.end(), higher);
     const int refine = std::min<int>(params.utility.refine_count, coarse.size());
     for (int i = 0; i < refine; ++i) {
       const int g = cells[coarse[i]].grid_cell;
@@ -255,8 +274,7 @@ std::vector<std::pair<Action, double>> RankByUtility(const PlanningContext& cont
     if (best_configuration[s] >= 0) order.push_back(s);
   }
   const int keep = std::min<int>(count, order.size());
-  std::partial_sort(order.begin(), order.begin() + keep, order.end(),
-                    [&](int a, int b) { return best_score[a] > best_score[b]; });
+  std::partial_sort(order.begin(), order.begin() + keep, order.end(), higher);
   std::vector<std::pair<Action, double>> out;
   for (int i = 0; i < keep; ++i) {
     const int s = order[i];

@@ -3,8 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numeric>
+#include <utility>
 
 namespace cogrec::search {
+namespace {
+
+// The edge of a tile of Ω's columns for the bounds of EvaluateBest [cells]. Small tiles bound
+// tighter; large ones cost less to bound.
+constexpr int kTileColumns = 8;
+
+}  // namespace
 
 std::vector<double> DetectionProbabilities(const SearchSpace& space, const OcclusionMap* occlusion,
                                            const DetectionModel& detection, int algorithm,
@@ -67,6 +77,34 @@ UtilityEvaluator::UtilityEvaluator(const SearchSpace& space, const OcclusionMap*
     }
     column_active_[j] = s[2 * nz] > 0.0;
   }
+  // Tiles of the active columns, world-aligned squares of kTileColumns cells.
+  tile_of_.assign(space.column_count(), -1);
+  const double tile_m = kTileColumns * space.cell_size_m();
+  std::map<std::pair<long long, long long>, int> tile_index;
+  for (int j = 0; j < space.column_count(); ++j) {
+    if (!column_active_[j]) continue;
+    const SearchSpace::Column& col = space.columns()[j];
+    const std::pair<long long, long long> key{
+        static_cast<long long>(std::floor(col.xy_W.x() / tile_m)),
+        static_cast<long long>(std::floor(col.xy_W.y() / tile_m))};
+    const double shift = -col.base_z_m / space.cell_size_m();
+    auto [it, added] = tile_index.emplace(key, static_cast<int>(tiles_.size()));
+    if (added) {
+      Tile tile;
+      tile.x_min = tile.x_max = col.xy_W.x();
+      tile.y_min = tile.y_max = col.xy_W.y();
+      tile.shift_min = tile.shift_max = shift;
+      tile.mass.assign(nz + 1, 0.0);
+      tiles_.push_back(std::move(tile));
+    }
+    Tile& tile = tiles_[it->second];
+    tile_of_[j] = it->second;
+    tile.x_min = std::min(tile.x_min, col.xy_W.x()), tile.x_max = std::max(tile.x_max, col.xy_W.x());
+    tile.y_min = std::min(tile.y_min, col.xy_W.y()), tile.y_max = std::max(tile.y_max, col.xy_W.y());
+    tile.shift_min = std::min(tile.shift_min, shift), tile.shift_max = std::max(tile.shift_max, shift);
+    const double* col_sums = &sums_[2 * j * (nz + 1)];
+    for (int k = 0; k <= nz; ++k) tile.mass[k] += col_sums[2 * k];
+  }
   d_distances_ = static_cast<int>(std::ceil(camera.max_range_m / d_distance_step_)) + 2;
   d_sines_ = static_cast<int>(std::ceil(1.0 / d_sine_step_)) + 1;
   d_table_.resize(static_cast<std::size_t>(d_distances_) * d_sines_);
@@ -78,9 +116,10 @@ UtilityEvaluator::UtilityEvaluator(const SearchSpace& space, const OcclusionMap*
   }
 }
 
-double UtilityEvaluator::Lookup(double distance_m, double sin_angle) const {
-  const int i = std::min(d_distances_ - 1, static_cast<int>(distance_m / d_distance_step_ + 0.5));
-  const int j = std::clamp(static_cast<int>(sin_angle / d_sine_step_ + 0.5), 0, d_sines_ - 1);
+double UtilityEvaluator::Lookup(double distance_m, double below_m) const {
+  const int i = std::min(d_distances_ - 1, static_cast<int>(distance_m * d_per_distance_ + 0.5));
+  const int j =
+      std::clamp(static_cast<int>(below_m * d_per_sine_ / distance_m + 0.5), 0, d_sines_ - 1);
   return d_table_[i * d_sines_ + j];
 }
 
@@ -109,6 +148,10 @@ std::vector<UtilityEvaluator::FrustumGroup> UtilityEvaluator::Frusta(
   // Ω's bounds are dropped. Groups are indexed by their count of lower bounds.
   const BasePose2d base{cell.xy_W.x(), cell.xy_W.y(), cell.heading_rad};
   const Eigen::Vector3d lo = space_.min_W(), hi = space_.max_W();
+  // The largest |x|, |y| and |base shift| over Ω, for each plane's rounding slack.
+  const double x_abs = std::max(std::abs(lo.x()), std::abs(hi.x()));
+  const double y_abs = std::max(std::abs(lo.y()), std::abs(hi.y()));
+  const double shift_abs = (std::abs(lo.z()) + std::abs(hi.z())) / h;
   std::vector<FrustumGroup> groups(5);
   for (int l = 0; l <= 4; ++l) groups[l].lower_planes = l;
   for (int q = 0; q < configuration_count(); ++q) {
@@ -152,21 +195,32 @@ std::vector<UtilityEvaluator::FrustumGroup> UtilityEvaluator::Frusta(
       group.gx[i].push_back(bound[0]);
       group.gy[i].push_back(bound[1]);
       group.g0[i].push_back(bound[2]);
+      group.slack[i].push_back(
+          1e-12 * (std::abs(bound[0]) * x_abs + std::abs(bound[1]) * y_abs + std::abs(bound[2]) +
+                   shift_abs) +
+          1e-9);
     }
   }
   std::erase_if(groups, [](const FrustumGroup& g) { return g.configuration.empty(); });
   return groups;
 }
 
-void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
-                                std::vector<double>* utilities) const {
-  utilities->assign(configuration_count(), 0.0);
-  const std::vector<FrustumGroup> groups = Frusta(cell);
-  if (groups.empty()) return;
-  std::size_t largest = 0;
-  for (const FrustumGroup& g : groups) largest = std::max(largest, g.configuration.size());
-  // Per configuration of a group: its interval of k in the current column.
-  std::vector<double> lo_k(largest), hi_k(largest);
+void UtilityEvaluator::ViewColumns(const ActionSpace::Cell& cell, ColumnViews* views) const {
+  // Emptied, with room for every column so that no push_back reallocates.
+  const std::size_t n = space_.column_count();
+  for (std::vector<double>* v : {&views->k_lo, &views->k_hi, &views->x, &views->y, &views->shift,
+                                 &views->d_bottom, &views->slope, &views->whole}) {
+    v->clear();
+    v->reserve(n);
+  }
+  for (std::vector<int>* v : {&views->column, &views->tile, &views->whole_ka, &views->whole_kb}) {
+    v->clear();
+    v->reserve(n);
+  }
+  views->tile_k_lo.assign(tiles_.size(), std::numeric_limits<double>::infinity());
+  views->tile_k_hi.assign(tiles_.size(), -std::numeric_limits<double>::infinity());
+  views->tile_d_max.assign(tiles_.size(), -1.0);
+  views->tile_whole.assign(tiles_.size(), 0.0);
 
   const int nz = space_.cells_per_column();
   const double h = space_.cell_size_m();
@@ -175,19 +229,27 @@ void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
   const double r_max2 = camera_.max_range_m * camera_.max_range_m;
   const double inv_h = 1.0 / h;
   const auto& columns = space_.columns();
-  double* u = utilities->data();
   for (int j = 0; j < space_.column_count(); ++j) {
     if (!column_active_[j]) continue;
     const SearchSpace::Column& col = columns[j];
     const double dx = col.xy_W.x() - c.x(), dy = col.xy_W.y() - c.y();
     const double r2 = dx * dx + dy * dy;
     if (r2 > r_max2) continue;
+    const int t = tile_of_[j];
     // Cell index k has centre z = base + (k + 0.5) h; z0 is cell 0's height above the camera.
     const double z0 = col.base_z_m + 0.5 * h - c.z();
-    const double vertical_max = std::sqrt(r_max2 - r2);
-    double k_lo = std::max(0.0, (-vertical_max - z0) * inv_h);
-    double k_hi = std::min(nz - 1.0, (vertical_max - z0) * inv_h);
+    const double zb = z0, zt = z0 + (nz - 1) * h;
+    double k_lo = 0.0, k_hi = nz - 1.0;
+    // The whole column within the maximum range with 1e-6 m^2 to spare gives these bounds below
+    // exactly (the spare is 1e8 times their rounding); the square root is left out then.
+    if (r2 + std::max(zb * zb, zt * zt) > r_max2 - 1e-6) {
+      const double vertical_max = std::sqrt(r_max2 - r2);
+      k_lo = std::max(0.0, (-vertical_max - z0) * inv_h);
+      k_hi = std::min(nz - 1.0, (vertical_max - z0) * inv_h);
+    }
     if (r2 < r_min2) k_hi = std::min(k_hi, (-std::sqrt(r_min2 - r2) - z0) * inv_h);
+    // Occlusion only raises k_lo.
+    if (k_lo > k_hi) continue;
     if (occlusion_ != nullptr) {
       const double clear = occlusion_->ClearHeight(j, c);
       if (clear > -std::numeric_limits<double>::infinity()) {
@@ -198,46 +260,211 @@ void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
     }
     if (k_lo > k_hi) continue;
     // d at the column's bottom and top cells, linear in between.
-    const double zb = z0, zt = z0 + (nz - 1) * h;
     const double db_dist = std::sqrt(r2 + zb * zb), dt_dist = std::sqrt(r2 + zt * zt);
-    const double d_bottom = Lookup(db_dist, -zb / db_dist);
-    const double d_top = Lookup(dt_dist, -zt / dt_dist);
+    const double d_bottom = Lookup(db_dist, -zb);
+    const double d_top = Lookup(dt_dist, -zt);
     const double slope = nz > 1 ? (d_top - d_bottom) / (nz - 1) : 0.0;
     const double* s = &sums_[2 * j * (nz + 1)];
-    const double base_shift = -col.base_z_m * inv_h;
-    const double x = col.xy_W.x(), y = col.xy_W.y();
-    auto interval_sum = [&](int ka, int kb) {
-      return d_bottom * (s[2 * kb] - s[2 * ka]) + slope * (s[2 * kb + 1] - s[2 * ka + 1]);
-    };
     // Most configurations see the whole interval the range and occlusion leave: its sum once.
     const int whole_ka = static_cast<int>(FastCeil(k_lo));
     const int whole_kb = static_cast<int>(FastFloor(k_hi)) + 1;
-    const double whole = whole_ka < whole_kb ? interval_sum(whole_ka, whole_kb) : 0.0;
+    const double whole =
+        whole_ka < whole_kb ? d_bottom * (s[2 * whole_kb] - s[2 * whole_ka]) +
+                                  slope * (s[2 * whole_kb + 1] - s[2 * whole_ka + 1])
+                            : 0.0;
+    views->column.push_back(j);
+    views->k_lo.push_back(k_lo);
+    views->k_hi.push_back(k_hi);
+    views->x.push_back(col.xy_W.x());
+    views->y.push_back(col.xy_W.y());
+    views->shift.push_back(-col.base_z_m * inv_h);
+    views->d_bottom.push_back(d_bottom);
+    views->slope.push_back(slope);
+    views->whole.push_back(whole);
+    views->whole_ka.push_back(whole_ka);
+    views->whole_kb.push_back(whole_kb);
+    views->tile.push_back(t);
+    views->tile_whole[t] += whole;
+    views->tile_k_lo[t] = std::min(views->tile_k_lo[t], k_lo);
+    views->tile_k_hi[t] = std::max(views->tile_k_hi[t], k_hi);
+    // p d over the column is at most p times the larger of d's ends.
+    views->tile_d_max[t] = std::max({views->tile_d_max[t], d_bottom, d_top});
+  }
+}
+
+template <int kLowerPlanes>
+double UtilityEvaluator::Sum(const ColumnViews& views, const FrustumGroup& group, int f,
+                             const TileCut* cuts) const {
+  const int nz = space_.cells_per_column();
+  double gx[4], gy[4], g0[4];
+  for (int i = 0; i < 4; ++i) {
+    gx[i] = group.gx[i][f], gy[i] = group.gy[i][f], g0[i] = group.g0[i][f];
+  }
+  double u = 0.0;
+  const int n = static_cast<int>(views.column.size());
+  for (int v = 0; v < n; ++v) {
+    // Skipping a missed tile's columns adds nothing they would have added; a held tile's columns
+    // add what the planes leave of them, their whole sums.
+    const TileCut cut = cuts[views.tile[v]];
+    if (cut == TileCut::kMissed) continue;
+    if (cut == TileCut::kHeld) {
+      u += views.whole[v];
+      continue;
+    }
+    const double x = views.x[v], y = views.y[v], base_shift = views.shift[v];
+    double lo = views.k_lo[v], hi = views.k_hi[v];
+    for (int i = 0; i < kLowerPlanes; ++i) {
+      lo = std::max(lo, gx[i] * x + gy[i] * y + g0[i] + base_shift);
+    }
+    for (int i = kLowerPlanes; i < 4; ++i) {
+      hi = std::min(hi, gx[i] * x + gy[i] * y + g0[i] + base_shift);
+    }
+    if (lo > hi) continue;
+    const double ka_real = FastCeil(lo), kb_real = FastFloor(hi);
+    if (ka_real > kb_real) continue;
+    const int ka = static_cast<int>(ka_real), kb = static_cast<int>(kb_real) + 1;
+    if (ka == views.whole_ka[v] && kb == views.whole_kb[v]) {
+      u += views.whole[v];
+      continue;
+    }
+    const double* s = &sums_[2 * views.column[v] * (nz + 1)];
+    u += views.d_bottom[v] * (s[2 * kb] - s[2 * ka]) +
+         views.slope[v] * (s[2 * kb + 1] - s[2 * ka + 1]);
+  }
+  return u;
+}
+
+double UtilityEvaluator::Sum(const ColumnViews& views, const FrustumGroup& group, int f,
+                             const TileCut* cuts) const {
+  switch (group.lower_planes) {
+    case 0: return Sum<0>(views, group, f, cuts);
+    case 1: return Sum<1>(views, group, f, cuts);
+    case 2: return Sum<2>(views, group, f, cuts);
+    case 3: return Sum<3>(views, group, f, cuts);
+    default: return Sum<4>(views, group, f, cuts);
+  }
+}
+
+void UtilityEvaluator::TileBounds(const ColumnViews& views, const std::vector<FrustumGroup>& groups,
+                                  std::vector<double>* bounds, std::vector<TileCut>* cuts) const {
+  const int tiles = static_cast<int>(tiles_.size());
+  bounds->assign(configuration_count(), 0.0);
+  cuts->assign(static_cast<std::size_t>(configuration_count()) * tiles, TileCut::kMissed);
+  for (int t = 0; t < tiles; ++t) {
+    const double d_max = views.tile_d_max[t];
+    if (!(d_max >= 0.0)) continue;
+    const Tile& tile = tiles_[t];
+    const double k_lo = views.tile_k_lo[t], k_hi = views.tile_k_hi[t];
     for (const FrustumGroup& group : groups) {
       const int n = static_cast<int>(group.configuration.size());
-      double* lo = lo_k.data();
-      double* hi = hi_k.data();
-      for (int f = 0; f < n; ++f) lo[f] = k_lo, hi[f] = k_hi;
-      // One plane for all the group's configurations at a time (the loops vectorise).
-      for (int i = 0; i < 4; ++i) {
-        const double* gx = group.gx[i].data();
-        const double* gy = group.gy[i].data();
-        const double* g0 = group.g0[i].data();
-        if (i < group.lower_planes) {
-          for (int f = 0; f < n; ++f) lo[f] = std::max(lo[f], gx[f] * x + gy[f] * y + g0[f] + base_shift);
-        } else {
-          for (int f = 0; f < n; ++f) hi[f] = std::min(hi[f], gx[f] * x + gy[f] * y + g0[f] + base_shift);
-        }
-      }
       for (int f = 0; f < n; ++f) {
-        if (lo[f] > hi[f]) continue;
-        const double ka_real = FastCeil(lo[f]), kb_real = FastFloor(hi[f]);
-        if (ka_real > kb_real) continue;
-        const int ka = static_cast<int>(ka_real), kb = static_cast<int>(kb_real) + 1;
-        u[group.configuration[f]] += ka == whole_ka && kb == whole_kb ? whole : interval_sum(ka, kb);
+        // Each plane's loosest value over the tile's box (a lower bound at the corner where it
+        // is least, an upper bound where it is largest) and its tightest, widened by the
+        // rounding slack: every seen column's interval lies within [lo, hi], and when no plane
+        // binds within the tile, each column keeps its own.
+        double lo = k_lo, hi = k_hi;
+        bool held = true;
+        for (int i = 0; i < 4; ++i) {
+          const double gx = group.gx[i][f], gy = group.gy[i][f], g0 = group.g0[i][f];
+          const double slack = group.slack[i][f];
+          const double least = gx * (gx > 0.0 ? tile.x_min : tile.x_max) +
+                               gy * (gy > 0.0 ? tile.y_min : tile.y_max) + g0;
+          const double most = gx * (gx > 0.0 ? tile.x_max : tile.x_min) +
+                              gy * (gy > 0.0 ? tile.y_max : tile.y_min) + g0;
+          if (i < group.lower_planes) {
+            lo = std::max(lo, least + tile.shift_min - slack);
+            held = held && most + tile.shift_max + slack <= k_lo;
+          } else {
+            hi = std::min(hi, most + tile.shift_max + slack);
+            held = held && least + tile.shift_min - slack >= k_hi;
+          }
+        }
+        const int q = group.configuration[f];
+        TileCut& cut = (*cuts)[static_cast<std::size_t>(q) * tiles + t];
+        if (held) {
+          cut = TileCut::kHeld;
+          (*bounds)[q] += views.tile_whole[t];
+          continue;
+        }
+        if (lo > hi) continue;
+        // lo >= 0 and hi <= nz - 1 here (the seen columns' own intervals bound them).
+        const int ka = static_cast<int>(FastCeil(lo)), kb = static_cast<int>(FastFloor(hi)) + 1;
+        if (ka >= kb) continue;
+        cut = TileCut::kCrossed;
+        // p d over the cells in [ka, kb) of the tile's columns, and at most what they show.
+        (*bounds)[q] += std::min(d_max * (tile.mass[kb] - tile.mass[ka]), views.tile_whole[t]);
       }
     }
   }
+}
+
+void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
+                                std::vector<double>* utilities) const {
+  utilities->assign(configuration_count(), 0.0);
+  const std::vector<FrustumGroup> groups = Frusta(cell);
+  if (groups.empty()) return;
+  // The columns' views are reused from call to call (one set a thread), so that a call does not
+  // allocate them again.
+  thread_local ColumnViews views;
+  thread_local std::vector<double> bounds;
+  thread_local std::vector<TileCut> cuts;
+  ViewColumns(cell, &views);
+  TileBounds(views, groups, &bounds, &cuts);
+  for (const FrustumGroup& group : groups) {
+    for (int f = 0; f < static_cast<int>(group.configuration.size()); ++f) {
+      const int q = group.configuration[f];
+      (*utilities)[q] = Sum(views, group, f, &cuts[static_cast<std::size_t>(q) * tiles_.size()]);
+    }
+  }
+}
+
+UtilityEvaluator::Best UtilityEvaluator::EvaluateBest(const ActionSpace::Cell& cell,
+                                                      double floor) const {
+  Best best;
+  const std::vector<FrustumGroup> groups = Frusta(cell);
+  if (groups.empty()) {
+    // Every configuration misses Ω: all u are 0, the first is Evaluate's largest.
+    if (floor <= 0.0) best.configuration = 0;
+    return best;
+  }
+  // The columns' views are reused from call to call (one set a thread), so that a call does not
+  // allocate them again.
+  thread_local ColumnViews views;
+  thread_local std::vector<double> bounds;
+  thread_local std::vector<TileCut> cuts;
+  ViewColumns(cell, &views);
+  TileBounds(views, groups, &bounds, &cuts);
+  // Where each configuration is in the groups.
+  std::vector<std::pair<int, int>> where(configuration_count(), {-1, -1});
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
+    for (int f = 0; f < static_cast<int>(groups[g].configuration.size()); ++f) {
+      where[groups[g].configuration[f]] = {g, f};
+    }
+  }
+  // The bound, widened for the rounding of both sums (relative and absolute).
+  auto reach = [&](int q) { return bounds[q] * (1.0 + 1e-9) + 1e-12; };
+  std::vector<int> order(configuration_count());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return bounds[a] > bounds[b]; });
+  double best_u = -std::numeric_limits<double>::infinity();
+  for (int q : order) {
+    // A configuration that cannot reach the best so far cannot tie it either.
+    if (reach(q) < floor || reach(q) < best_u) break;
+    // Configurations whose frustum misses Ω's bounds are in no group: u = 0.
+    const double u =
+        where[q].first < 0
+            ? 0.0
+            : Sum(views, groups[where[q].first], where[q].second,
+                  &cuts[static_cast<std::size_t>(q) * tiles_.size()]);
+    if (u > best_u || (u == best_u && q < best.configuration)) {
+      best_u = u;
+      best.configuration = q;
+    }
+  }
+  if (best.configuration < 0 || best_u < floor) return Best{};
+  best.utility = best_u;
+  return best;
 }
 
 }  // namespace cogrec::search

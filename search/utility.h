@@ -31,6 +31,11 @@ double UtilityReference(const SearchSpace& space, const OcclusionMap* occlusion,
 // linear in height between the column's bottom and top cells. Occlusion, range and d use the
 // standing cell's optical centre at pan 0 / tilt 0; the field of view uses each configuration's
 // exact optical centre. Cells above the camera within the minimum range are not counted.
+// EvaluateBest, which the planner uses, finds the best configuration without summing most of
+// them: per tile of columns it bounds each configuration's sum from above (the tile's p over the
+// loosest interval its planes leave, times its largest d, and at most what the tile shows at
+// all), sums configurations in full in order of their bounds until no bound beats the best, and
+// leaves a standing cell out when no bound reaches the planner's floor.
 class UtilityEvaluator {
  public:
   // `occlusion` null ignores occlusion (the occlusion_blind ablation). All references must
@@ -47,6 +52,17 @@ class UtilityEvaluator {
   // u for each configuration (pan-major) from `cell`, into utilities (resized).
   void Evaluate(const ActionSpace::Cell& cell, std::vector<double>* utilities) const;
 
+  // The best configuration of `cell` and its u: the first of the largest of Evaluate's values,
+  // bit for bit. Configurations are summed in full only while an upper bound on their u, summed
+  // over tiles of Ω's columns, can still beat the best found so far; configuration -1 when no
+  // configuration's u can reach `floor` (then utility is unset). `floor` -infinity always gives
+  // the best.
+  struct Best {
+    int configuration = -1;
+    double utility = 0.0;
+  };
+  Best EvaluateBest(const ActionSpace::Cell& cell, double floor) const;
+
  private:
   // The side planes of the kept configurations (those whose frustum meets Ω's bounds) that share
   // one split into lower and upper bounds on k, as arrays over the configurations so that the
@@ -57,9 +73,49 @@ class UtilityEvaluator {
     int lower_planes = 0;            // planes [0, lower_planes) are lower bounds, the rest upper
     std::vector<int> configuration;  // the configurations of the group
     std::vector<double> gx[4], gy[4], g0[4];  // [plane][index in the group]
+    // A bound on the rounding of gx x + gy y + g0 + shift over Ω [cells], for the tile bounds.
+    std::vector<double> slack[4];
   };
   std::vector<FrustumGroup> Frusta(const ActionSpace::Cell& cell) const;
-  double Lookup(double distance_m, double sin_angle) const;
+  // d at `distance_m` from the camera and `below_m` below it (the sine of the viewing angle is
+  // below / distance).
+  double Lookup(double distance_m, double below_m) const;
+
+  // What a standing cell sees of each column before the head is placed (range, occlusion and d
+  // along the column), for the columns it sees some of, in column order; and per tile, the
+  // loosest interval, the largest d and the sum of p d over what its columns show.
+  struct ColumnViews {
+    std::vector<int> column, tile;
+    std::vector<double> k_lo, k_hi, x, y, shift, d_bottom, slope, whole;
+    std::vector<int> whole_ka, whole_kb;
+    // Per tile; tile_d_max < 0: no column of the tile is seen.
+    std::vector<double> tile_k_lo, tile_k_hi, tile_d_max, tile_whole;
+  };
+  void ViewColumns(const ActionSpace::Cell& cell, ColumnViews* views) const;
+  // How a configuration's frustum meets a tile: none of its columns' cells, all they show (each
+  // column adds its whole sum), or some.
+  enum class TileCut : char { kMissed, kHeld, kCrossed };
+  // Upper bounds on u of every configuration from the tiles, into bounds (resized, pan-major),
+  // and each configuration's cut of each tile, into cuts (configuration-major).
+  void TileBounds(const ColumnViews& views, const std::vector<FrustumGroup>& groups,
+                  std::vector<double>* bounds, std::vector<TileCut>* cuts) const;
+  // u of configuration `f` of `group` summed over the seen columns, skipping the tiles it misses
+  // (`cuts` of this configuration): Evaluate's value.
+  template <int kLowerPlanes>
+  double Sum(const ColumnViews& views, const FrustumGroup& group, int f,
+             const TileCut* cuts) const;
+  double Sum(const ColumnViews& views, const FrustumGroup& group, int f,
+             const TileCut* cuts) const;
+
+  // Squares of kTileColumns x kTileColumns cells of the floor plane (world-aligned) and the
+  // active columns in each: their xy bounds, the range of their base shifts and the prefix sums
+  // over k of p summed over the tile's columns.
+  struct Tile {
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0, shift_min = 0, shift_max = 0;
+    std::vector<double> mass;  // cells_per_column + 1
+  };
+  std::vector<Tile> tiles_;
+  std::vector<int> tile_of_;  // per column, -1 for inactive columns
 
   const SearchSpace& space_;
   const OcclusionMap* occlusion_;
@@ -73,7 +129,10 @@ class UtilityEvaluator {
   // d over distance and sine of the viewing angle, nearest lookup.
   std::vector<float> d_table_;
   int d_distances_ = 0, d_sines_ = 0;
+  // Steps of 1 cm and 0.02; Lookup multiplies by their inverses instead of dividing (its index
+  // can differ from the division's only where the product lies within rounding of a half step).
   double d_distance_step_ = 0.01, d_sine_step_ = 0.02;
+  double d_per_distance_ = 100.0, d_per_sine_ = 50.0;
 };
 
 }  // namespace cogrec::search

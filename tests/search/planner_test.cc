@@ -1,7 +1,9 @@
 // The paper's situation, the planners behind one interface, and bad input as status values.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +107,50 @@ TEST_F(SearchPaperSituationTest, NextBestPoseLooksIntoTheSlotFromItsOpenSide) {
     for (double v : u) EXPECT_LT(v, plan.utility) << cell.xy_W.transpose();
   }
   EXPECT_GT(facing, 20);
+}
+
+// EvaluateBest is Evaluate's first largest value, bit for bit, for every standing cell, with the
+// occlusion ranges and without; with a floor it leaves out exactly the cells whose best is below
+// it, and of the rest still gives the best (its tile bounds prune, they never change the answer).
+TEST_F(SearchPaperSituationTest, BestConfigurationIsEvaluatesFirstLargest) {
+  const SearchParams& params = search_->params();
+  for (const OcclusionMap* occlusion : {&search_->occlusion(), static_cast<const OcclusionMap*>(nullptr)}) {
+    const UtilityEvaluator evaluator(search_->space(), occlusion, Provisional(), 0, 1.0, camera_,
+                                     params.action_space.pans_rad, params.action_space.tilts_rad);
+    std::vector<double> u;
+    std::vector<double> maxima;
+    int cells = 0;
+    for (const ActionSpace::Cell& cell : search_->actions().cells()) {
+      if (cells++ % 7 != 0) continue;
+      evaluator.Evaluate(cell, &u);
+      const int first = static_cast<int>(std::max_element(u.begin(), u.end()) - u.begin());
+      const UtilityEvaluator::Best best =
+          evaluator.EvaluateBest(cell, -std::numeric_limits<double>::infinity());
+      ASSERT_EQ(best.configuration, first) << cell.xy_W.transpose();
+      ASSERT_EQ(best.utility, u[first]) << cell.xy_W.transpose();
+      maxima.push_back(u[first]);
+    }
+    ASSERT_GT(maxima.size(), 100u);
+    // A floor at the median best: about half the cells are left out, the others keep their best.
+    std::vector<double> sorted = maxima;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double floor = sorted[sorted.size() / 2];
+    ASSERT_GT(floor, 0.0);
+    int index = 0, left_out = 0;
+    cells = 0;
+    for (const ActionSpace::Cell& cell : search_->actions().cells()) {
+      if (cells++ % 7 != 0) continue;
+      const double expected = maxima[index++];
+      const UtilityEvaluator::Best best = evaluator.EvaluateBest(cell, floor);
+      if (expected < floor) {
+        EXPECT_EQ(best.configuration, -1) << cell.xy_W.transpose();
+        ++left_out;
+      } else {
+        EXPECT_EQ(best.utility, expected) << cell.xy_W.transpose();
+      }
+    }
+    EXPECT_GT(left_out, 0);
+  }
 }
 
 // A goal the base failed to reach rules out the standing cells within 0.15 m of it, and the
