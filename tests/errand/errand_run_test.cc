@@ -129,6 +129,30 @@ TEST(ErrandScenarioTest, CupAbsentEndsNotFoundWithinTheBudget) {
   EXPECT_FALSE(run.truth_W.has_value());
 }
 
+// A bench across the room between the robot and the table (issue 15, limits): no pose beyond it
+// can be reached, so every look is taken from the near side, and the run ends within its budget,
+// with the cup found there or not found, never with a pose it could not drive to.
+TEST(ErrandScenarioTest, ATableBeyondTheBasesReachIsSearchedFromTheNearSideOnly) {
+  const Scenario scenario =
+      LoadScenario(std::string(COGREC_SOURCE_DIR) + "/scenarios/cup_behind_a_barrier.yaml");
+  const RunOutcome run = RunNamed("cup_behind_a_barrier.yaml");
+  ASSERT_FALSE(run.result.steps.empty());
+  EXPECT_LE(static_cast<int>(run.result.steps.size()), scenario.search.stop.max_poses);
+  EXPECT_NE(run.result.status, search::PlanStatus::kPoseFound) << run.result.message;
+  EXPECT_NE(run.result.status, search::PlanStatus::kBaseFailed) << run.result.message;
+  EXPECT_NE(run.result.status, search::PlanStatus::kAllPathsBlocked) << run.result.message;
+  // The bench's near edge is at y = 0.85 m.
+  for (const ErrandStep& step : run.result.steps) {
+    EXPECT_LT(step.base.y_m, 0.85) << "pose " << step.pose;
+  }
+  if (run.result.found) {
+    ASSERT_TRUE(run.error_m.has_value());
+    EXPECT_LE(*run.error_m, 0.05);
+  }
+  RecordProperty("barrier", std::string(run.result.found ? "found" : "not found") + " after " +
+                                std::to_string(run.result.steps.size()) + " poses");
+}
+
 TEST(ErrandScenarioTest, SameSeedSameResult) {
   RunOutcome a = RunNamed("paper_case_study.yaml");
   RunOutcome b = RunNamed("paper_case_study.yaml");
