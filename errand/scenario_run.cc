@@ -207,9 +207,7 @@ struct RunRobot {
       return;
     }
     urdf.emplace(sim::RobotModel::Load(scenario.world.robot.urdf_path));
-    const HeadLimits limits{urdf->pan_min_rad(), urdf->pan_max_rad(), urdf->tilt_min_rad(),
-                            urdf->tilt_max_rad()};
-    hw_backend = hw::MakeHwBackend(*scenario.hw, limits);
+    hw_backend = hw::MakeHwBackend(*scenario.hw, urdf->head_limits());
     backend = hw_backend.get();
   }
   // The head's kinematics, from the URDF.

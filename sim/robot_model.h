@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/pose.h"
+#include "core/robot_backend.h"
 
 namespace cogrec::sim {
 
@@ -36,6 +37,10 @@ class RobotModel {
   double pan_max_rad() const { return pan_max_rad_; }
   double tilt_min_rad() const { return tilt_min_rad_; }
   double tilt_max_rad() const { return tilt_max_rad_; }
+  // The four limits as a backend reports them.
+  HeadLimits head_limits() const {
+    return {pan_min_rad_, pan_max_rad_, tilt_min_rad_, tilt_max_rad_};
+  }
   const std::string& urdf_path() const { return urdf_path_; }
 
  private:

@@ -156,8 +156,7 @@ HeadResult SimBackend::DoSetPanTilt(double pan_rad, double tilt_rad, double time
 }
 
 HeadLimits SimBackend::DoGetHeadLimits() const {
-  const RobotModel& robot = bench_->robot();
-  return {robot.pan_min_rad(), robot.pan_max_rad(), robot.tilt_min_rad(), robot.tilt_max_rad()};
+  return bench_->robot().head_limits();
 }
 
 CameraCalibration SimBackend::DoGetCameraCalibration() const {

@@ -51,9 +51,7 @@ const RosMaster& Master() {
 }
 
 HeadLimits UrdfLimits() {
-  const sim::RobotModel urdf =
-      sim::RobotModel::Load(sim::LoadWorldConfig(kWorld).robot.urdf_path);
-  return {urdf.pan_min_rad(), urdf.pan_max_rad(), urdf.tilt_min_rad(), urdf.tilt_max_rad()};
+  return sim::RobotModel::Load(sim::LoadWorldConfig(kWorld).robot.urdf_path).head_limits();
 }
 
 // The test robot (its frames streamed, `extra` options) and the ROS backend on it.

@@ -29,8 +29,7 @@ double RobotBench::start_pan_rad() const { return impl_->bench.world().robot.sta
 double RobotBench::start_tilt_rad() const { return impl_->bench.world().robot.start_tilt_rad; }
 
 HeadLimits RobotBench::limits() const {
-  const sim::RobotModel& robot = impl_->bench.robot();
-  return {robot.pan_min_rad(), robot.pan_max_rad(), robot.tilt_min_rad(), robot.tilt_max_rad()};
+  return impl_->bench.robot().head_limits();
 }
 
 CameraIntrinsics RobotBench::rgb_intrinsics() const {
