@@ -220,6 +220,61 @@ struct RunRobot {
   RobotBackend* backend = nullptr;
 };
 
+// The options' files and output directory, checked before anything is read or rendered.
+void CheckRunOptions(const RunOptions& options) {
+  if (options.models == nullptr && !fs::is_regular_file(options.models_path)) {
+    throw InputError("object models " + options.models_path +
+                     ": no such file; build them (`ninja -C build object_models`) or train them "
+                     "with `cogrec train --out FILE` and pass --models FILE");
+  }
+  const fs::path out(options.out_dir);
+  if (!options.out_dir.empty() && fs::exists(out) &&
+      !(fs::is_directory(out) && (fs::is_empty(out) || fs::exists(out / "result.json")))) {
+    throw InputError(options.out_dir +
+                     ": exists and is not a run report directory; choose another --out");
+  }
+}
+
+// result.json without its wall time (docs/scenarios.md).
+nlohmann::json ResultJson(const Scenario& scenario, const RunOptions& options, bool simulated,
+                          const RunOutcome& outcome,
+                          const std::vector<std::optional<TargetInView>>& truths) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.file;
+  j["target"] = scenario.target;
+  j["planner"] = outcome.planner;
+  j["seed"] = outcome.seed;
+  j["backend"] = simulated ? "sim" : "hw";
+  j["context"] = simulated ? nlohmann::json(sim::ToString(options.context)) : nullptr;
+  j["found"] = outcome.result.found;
+  j["status"] = search::ToString(outcome.result.status);
+  j["message"] = outcome.result.message;
+  j["poses"] = outcome.result.steps.size();
+  j["estimate_m"] = outcome.result.estimate_W ? Vec(*outcome.result.estimate_W) : nullptr;
+  j["truth_m"] = outcome.truth_W ? Vec(*outcome.truth_W) : nullptr;
+  j["error_m"] = outcome.error_m ? nlohmann::json(*outcome.error_m) : nullptr;
+  j["path_length_m"] = outcome.result.path_length_m;
+  j["steps"] = nlohmann::json::array();
+  for (const ErrandStep& step : outcome.result.steps) {
+    j["steps"].push_back(StepJson(step, truths[step.pose - 1]));
+  }
+  return j;
+}
+
+// result.json and report.md into the staging directory.
+void WriteReportFiles(const fs::path& staging, const Scenario& scenario, const RunOptions& options,
+                      const RunOutcome& outcome,
+                      const std::vector<std::optional<TargetInView>>& truths) {
+  std::ofstream json_file(staging / "result.json");
+  json_file << outcome.json.dump(2) << "\n";
+  std::ofstream md_file(staging / "report.md");
+  md_file << ReportMarkdown(scenario, outcome, truths);
+  json_file.close();
+  md_file.close();
+  if (!json_file || !md_file) throw InputError(options.out_dir + ": cannot write the report");
+}
+
 }  // namespace
 
 search::SearchWorld SearchWorldOf(const sim::WorldConfig& world) {
@@ -286,17 +341,8 @@ search::CameraModel CameraModelOf(const sim::RobotModel& robot, const RobotBacke
 
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = Clock::now();
-  if (options.models == nullptr && !fs::is_regular_file(options.models_path)) {
-    throw InputError("object models " + options.models_path +
-                     ": no such file; build them (`ninja -C build object_models`) or train them "
-                     "with `cogrec train --out FILE` and pass --models FILE");
-  }
+  CheckRunOptions(options);
   const fs::path out(options.out_dir);
-  if (!options.out_dir.empty() && fs::exists(out) &&
-      !(fs::is_directory(out) && (fs::is_empty(out) || fs::exists(out / "result.json")))) {
-    throw InputError(options.out_dir +
-                     ": exists and is not a run report directory; choose another --out");
-  }
   ErrandInputs inputs;
   inputs.search = scenario.search;
   if (options.planner) {
@@ -362,29 +408,10 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     if (outcome.result.estimate_W && outcome.truth_W) {
       outcome.error_m = (*outcome.result.estimate_W - *outcome.truth_W).norm();
     }
-    nlohmann::json& j = outcome.json;
-    j["scenario"] = scenario.name;
-    j["scenario_file"] = scenario.file;
-    j["target"] = scenario.target;
-    j["planner"] = outcome.planner;
-    j["seed"] = outcome.seed;
-    j["backend"] = bench ? "sim" : "hw";
-    j["context"] = bench ? nlohmann::json(sim::ToString(options.context)) : nullptr;
-    j["found"] = outcome.result.found;
-    j["status"] = search::ToString(outcome.result.status);
-    j["message"] = outcome.result.message;
-    j["poses"] = outcome.result.steps.size();
-    j["estimate_m"] = outcome.result.estimate_W ? Vec(*outcome.result.estimate_W) : nullptr;
-    j["truth_m"] = outcome.truth_W ? Vec(*outcome.truth_W) : nullptr;
-    j["error_m"] = outcome.error_m ? nlohmann::json(*outcome.error_m) : nullptr;
-    j["path_length_m"] = outcome.result.path_length_m;
-    j["steps"] = nlohmann::json::array();
-    for (const ErrandStep& step : outcome.result.steps) {
-      j["steps"].push_back(StepJson(step, truths[step.pose - 1]));
-    }
+    outcome.json = ResultJson(scenario, options, bench != nullptr, outcome, truths);
     if (staging == nullptr) {
       outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
-      j["wall_time_s"] = outcome.wall_time_s;
+      outcome.json["wall_time_s"] = outcome.wall_time_s;
       return;
     }
     const cv::Mat trajectory = DrawTrajectory(inputs.world, inputs.camera, outcome.result,
@@ -395,14 +422,8 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
     cv::hconcat(summary_columns, summary);
     WriteImage(*staging / "summary.png", summary);
     outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
-    j["wall_time_s"] = outcome.wall_time_s;
-    std::ofstream json_file(*staging / "result.json");
-    json_file << j.dump(2) << "\n";
-    std::ofstream md_file(*staging / "report.md");
-    md_file << ReportMarkdown(scenario, outcome, truths);
-    json_file.close();
-    md_file.close();
-    if (!json_file || !md_file) throw InputError(options.out_dir + ": cannot write the report");
+    outcome.json["wall_time_s"] = outcome.wall_time_s;
+    WriteReportFiles(*staging, scenario, options, outcome, truths);
   };
   if (options.out_dir.empty()) {
     run(nullptr);
