@@ -135,6 +135,152 @@ struct Renderer::Impl {
 
   const GladGLContext& gl() const { return context->gl(); }
 
+  // Render's phases, in order.
+  // The framebuffer bound with the attachments `request` asks for, cleared; depth test and
+  // culling set up.
+  void ClearTargets(const RenderRequest& request, bool depth_only) {
+    const auto& g = gl();
+    g.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    g.Viewport(0, 0, width, height);
+    const bool depth_attachment = request.depth && !depth_only;
+    const GLenum draw_buffers[] = {request.color ? GL_COLOR_ATTACHMENT0 : GLenum(GL_NONE),
+                                   depth_attachment ? GL_COLOR_ATTACHMENT1 : GLenum(GL_NONE),
+                                   request.labels ? GL_COLOR_ATTACHMENT2 : GLenum(GL_NONE)};
+    g.DrawBuffers(3, draw_buffers);
+    const float zero4[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const GLuint zero_label[4] = {0, 0, 0, 0};
+    const float far_depth = 1.0f;
+    if (request.color) g.ClearBufferfv(GL_COLOR, 0, zero4);
+    if (depth_attachment) g.ClearBufferfv(GL_COLOR, 1, zero4);
+    if (request.labels) g.ClearBufferuiv(GL_COLOR, 2, zero_label);
+    g.ClearBufferfv(GL_DEPTH, 0, &far_depth);
+    g.Enable(GL_DEPTH_TEST);
+    g.DepthFunc(GL_LESS);
+    // The projection keeps the optical frame's y (down) as window rows, which mirrors the image:
+    // a face counter-clockwise seen from outside is clockwise in window coordinates.
+    g.FrontFace(GL_CW);
+    g.CullFace(GL_BACK);
+  }
+
+  // `program` in use with the camera's pose and projection, and with `shaded`, the lights.
+  void SetViewUniforms(const RenderRequest& request, GLuint program, bool shaded) {
+    const auto& g = gl();
+    auto uniform = [&](const char* name) { return g.GetUniformLocation(program, name); };
+    g.UseProgram(program);
+    const Eigen::Matrix4f X_CW = ToMatrix4f(request.X_WC.inverse());
+    const Eigen::Matrix4f projection =
+        ProjectionFromIntrinsics(request.intrinsics, request.near_m, request.far_m);
+    g.UniformMatrix4fv(uniform("X_CW"), 1, GL_FALSE, X_CW.data());
+    g.UniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
+    const Eigen::Vector3f camera_W = request.X_WC.translation().cast<float>();
+    g.Uniform3fv(uniform("camera_W"), 1, camera_W.data());
+    if (!shaded) return;
+    std::vector<float> light_positions, light_rgb;
+    for (const auto& light : lights) {
+      for (int k = 0; k < 3; ++k) {
+        light_positions.push_back(static_cast<float>(light.position_m[k]));
+        light_rgb.push_back(static_cast<float>(light.rgb[k] * light.intensity));
+      }
+    }
+    const GLsizei light_count = static_cast<GLsizei>(lights.size());
+    if (light_count > 0) {
+      g.Uniform3fv(uniform("light_position_W"), light_count, light_positions.data());
+      g.Uniform3fv(uniform("light_rgb"), light_count, light_rgb.data());
+    }
+    g.Uniform1f(uniform("ambient"), static_cast<float>(ambient));
+    g.Uniform1i(uniform("albedo_texture"), 0);
+    g.ActiveTexture(GL_TEXTURE0);
+  }
+
+  // Every instance, nearest first, so that early depth testing skips shading hidden fragments.
+  void DrawInstances(const RenderRequest& request, GLuint program, bool shaded) {
+    const auto& g = gl();
+    const GLint X_WO_location = g.GetUniformLocation(program, "X_WO");
+    const GLint tint_location = g.GetUniformLocation(program, "albedo_tint");
+    const GLint label_location = g.GetUniformLocation(program, "label");
+    draw_order.resize(instances.size());
+    for (std::size_t k = 0; k < instances.size(); ++k) {
+      draw_order[k] = {(instances[k].X_WO.translation() - request.X_WC.translation()).norm(), k};
+    }
+    std::sort(draw_order.begin(), draw_order.end());
+    for (const auto& [distance, k] : draw_order) {
+      const RenderInstance& instance = instances[k];
+      const GpuMesh& mesh = meshes[instance.mesh_id];
+      const Eigen::Matrix4f X_WO = ToMatrix4f(instance.X_WO);
+      g.UniformMatrix4fv(X_WO_location, 1, GL_FALSE, X_WO.data());
+      if (shaded) {
+        g.Uniform3fv(tint_location, 1, mesh.tint.data());
+        g.Uniform1ui(label_location, instance.label);
+        g.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : white_texture);
+      }
+      // Open or badly wound meshes are drawn from both sides.
+      if (instance.cull_back_faces) {
+        g.Enable(GL_CULL_FACE);
+      } else {
+        g.Disable(GL_CULL_FACE);
+      }
+      g.BindVertexArray(mesh.vao);
+      g.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    }
+    g.BindVertexArray(0);
+  }
+
+  // The images `request` asks for read back into `images` (the others emptied).
+  void ReadBack(const RenderRequest& request, bool depth_only, RenderImages* images) {
+    const auto& g = gl();
+    g.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    CheckFramebufferBound();
+    g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    images->width = width;
+    images->height = height;
+    if (request.color) {
+      rgba_scratch.resize(pixels * 4);
+      g.ReadBuffer(GL_COLOR_ATTACHMENT0);
+      g.ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba_scratch.data());
+      images->radiance_rgb.resize(pixels * 3);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        std::memcpy(&images->radiance_rgb[3 * i], &rgba_scratch[4 * i], 3 * sizeof(float));
+      }
+    } else {
+      images->radiance_rgb.clear();
+    }
+    if (depth_only) {
+      // Window depth back to z along the optical axis; the far plane means nothing was hit.
+      depth_scratch.resize(pixels);
+      g.ReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_scratch.data());
+      const double n = request.near_m, f = request.far_m;
+      const float a = static_cast<float>((f + n) / (f - n));
+      const float b = static_cast<float>(-2.0 * f * n / (f - n));
+      images->depth_m.resize(pixels);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        const float window = depth_scratch[i];
+        images->depth_m[i] = window >= 1.0f ? 0.0f : b / (2.0f * window - 1.0f - a);
+      }
+      images->cos_incidence.clear();
+    } else if (request.depth) {
+      depth_scratch.resize(pixels * 2);
+      g.ReadBuffer(GL_COLOR_ATTACHMENT1);
+      g.ReadPixels(0, 0, width, height, GL_RG, GL_FLOAT, depth_scratch.data());
+      images->depth_m.resize(pixels);
+      images->cos_incidence.resize(pixels);
+      for (std::size_t i = 0; i < pixels; ++i) {
+        images->depth_m[i] = depth_scratch[2 * i];
+        images->cos_incidence[i] = depth_scratch[2 * i + 1];
+      }
+    } else {
+      images->depth_m.clear();
+      images->cos_incidence.clear();
+    }
+    if (request.labels) {
+      images->labels.resize(pixels);
+      g.ReadBuffer(GL_COLOR_ATTACHMENT2);
+      g.ReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, images->labels.data());
+    } else {
+      images->labels.clear();
+    }
+  }
+
 
   GLuint CompileShader(GLenum type, const char* source) {
     GLuint shader = gl().CreateShader(type);
@@ -342,143 +488,17 @@ void Renderer::Render(const RenderRequest& request, RenderImages* images) {
   Impl& r = *impl_;
   COGREC_CHECK(request.intrinsics.width == r.width && request.intrinsics.height == r.height,
                "render request size differs from the renderer's");
-  r.context->MakeCurrent();
-  const auto& gl = r.gl();
-  gl.BindFramebuffer(GL_FRAMEBUFFER, r.framebuffer);
-  gl.Viewport(0, 0, r.width, r.height);
   COGREC_CHECK(request.color || request.labels || request.depth, "render request asks nothing");
+  r.context->MakeCurrent();
   const bool depth_only = request.depth && !request.incidence && !request.color && !request.labels;
-  const bool depth_attachment = request.depth && !depth_only;
-  const GLenum draw_buffers[] = {request.color ? GL_COLOR_ATTACHMENT0 : GLenum(GL_NONE),
-                                 depth_attachment ? GL_COLOR_ATTACHMENT1 : GLenum(GL_NONE),
-                                 request.labels ? GL_COLOR_ATTACHMENT2 : GLenum(GL_NONE)};
-  gl.DrawBuffers(3, draw_buffers);
-  const float zero4[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-  const GLuint zero_label[4] = {0, 0, 0, 0};
-  const float far_depth = 1.0f;
-  if (request.color) gl.ClearBufferfv(GL_COLOR, 0, zero4);
-  if (depth_attachment) gl.ClearBufferfv(GL_COLOR, 1, zero4);
-  if (request.labels) gl.ClearBufferuiv(GL_COLOR, 2, zero_label);
-  gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
-  // The projection keeps the optical frame's y (down) as window rows, which mirrors the image:
-  // a face counter-clockwise seen from outside is clockwise in window coordinates.
-  gl.FrontFace(GL_CW);
-  gl.CullFace(GL_BACK);
-
+  r.ClearTargets(request, depth_only);
   const bool shaded = request.color || request.labels;
   const GLuint program =
       shaded ? r.shaded_program : (depth_only ? r.depth_only_program : r.geometry_program);
-  auto uniform = [&](const char* name) { return gl.GetUniformLocation(program, name); };
-  gl.UseProgram(program);
-  const Eigen::Matrix4f X_CW = ToMatrix4f(request.X_WC.inverse());
-  const Eigen::Matrix4f projection =
-      ProjectionFromIntrinsics(request.intrinsics, request.near_m, request.far_m);
-  gl.UniformMatrix4fv(uniform("X_CW"), 1, GL_FALSE, X_CW.data());
-  gl.UniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
-  const Eigen::Vector3f camera_W = request.X_WC.translation().cast<float>();
-  gl.Uniform3fv(uniform("camera_W"), 1, camera_W.data());
-  if (shaded) {
-    std::vector<float> light_positions, light_rgb;
-    for (const auto& light : r.lights) {
-      for (int k = 0; k < 3; ++k) {
-        light_positions.push_back(static_cast<float>(light.position_m[k]));
-        light_rgb.push_back(static_cast<float>(light.rgb[k] * light.intensity));
-      }
-    }
-    const GLsizei light_count = static_cast<GLsizei>(r.lights.size());
-    if (light_count > 0) {
-      gl.Uniform3fv(uniform("light_position_W"), light_count, light_positions.data());
-      gl.Uniform3fv(uniform("light_rgb"), light_count, light_rgb.data());
-    }
-    gl.Uniform1f(uniform("ambient"), static_cast<float>(r.ambient));
-    gl.Uniform1i(uniform("albedo_texture"), 0);
-    gl.ActiveTexture(GL_TEXTURE0);
-  }
-  const GLint X_WO_location = uniform("X_WO");
-  const GLint tint_location = uniform("albedo_tint");
-  const GLint label_location = uniform("label");
-  // Nearest first, so that early depth testing skips shading hidden fragments.
-  r.draw_order.resize(r.instances.size());
-  for (std::size_t k = 0; k < r.instances.size(); ++k) {
-    r.draw_order[k] = {(r.instances[k].X_WO.translation() - request.X_WC.translation()).norm(), k};
-  }
-  std::sort(r.draw_order.begin(), r.draw_order.end());
-  for (const auto& [distance, k] : r.draw_order) {
-    const RenderInstance& instance = r.instances[k];
-    const GpuMesh& mesh = r.meshes[instance.mesh_id];
-    const Eigen::Matrix4f X_WO = ToMatrix4f(instance.X_WO);
-    gl.UniformMatrix4fv(X_WO_location, 1, GL_FALSE, X_WO.data());
-    if (shaded) {
-      gl.Uniform3fv(tint_location, 1, mesh.tint.data());
-      gl.Uniform1ui(label_location, instance.label);
-      gl.BindTexture(GL_TEXTURE_2D, mesh.texture != 0 ? mesh.texture : r.white_texture);
-    }
-    // Open or badly wound meshes are drawn from both sides.
-    if (instance.cull_back_faces) {
-      gl.Enable(GL_CULL_FACE);
-    } else {
-      gl.Disable(GL_CULL_FACE);
-    }
-    gl.BindVertexArray(mesh.vao);
-    gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
-  }
-  gl.BindVertexArray(0);
-
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.framebuffer);
-  r.CheckFramebufferBound();
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  const std::size_t pixels = static_cast<std::size_t>(r.width) * r.height;
-  images->width = r.width;
-  images->height = r.height;
-  if (request.color) {
-    r.rgba_scratch.resize(pixels * 4);
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.ReadPixels(0, 0, r.width, r.height, GL_RGBA, GL_FLOAT, r.rgba_scratch.data());
-    images->radiance_rgb.resize(pixels * 3);
-    for (std::size_t i = 0; i < pixels; ++i) {
-      std::memcpy(&images->radiance_rgb[3 * i], &r.rgba_scratch[4 * i], 3 * sizeof(float));
-    }
-  } else {
-    images->radiance_rgb.clear();
-  }
-  if (depth_only) {
-    // Window depth back to z along the optical axis; the far plane means nothing was hit.
-    r.depth_scratch.resize(pixels);
-    gl.ReadPixels(0, 0, r.width, r.height, GL_DEPTH_COMPONENT, GL_FLOAT, r.depth_scratch.data());
-    const double n = request.near_m, f = request.far_m;
-    const float a = static_cast<float>((f + n) / (f - n));
-    const float b = static_cast<float>(-2.0 * f * n / (f - n));
-    images->depth_m.resize(pixels);
-    for (std::size_t i = 0; i < pixels; ++i) {
-      const float window = r.depth_scratch[i];
-      images->depth_m[i] = window >= 1.0f ? 0.0f : b / (2.0f * window - 1.0f - a);
-    }
-    images->cos_incidence.clear();
-  } else if (request.depth) {
-    r.depth_scratch.resize(pixels * 2);
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
-    gl.ReadPixels(0, 0, r.width, r.height, GL_RG, GL_FLOAT, r.depth_scratch.data());
-    images->depth_m.resize(pixels);
-    images->cos_incidence.resize(pixels);
-    for (std::size_t i = 0; i < pixels; ++i) {
-      images->depth_m[i] = r.depth_scratch[2 * i];
-      images->cos_incidence[i] = r.depth_scratch[2 * i + 1];
-    }
-  } else {
-    images->depth_m.clear();
-    images->cos_incidence.clear();
-  }
-  if (request.labels) {
-    images->labels.resize(pixels);
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT2);
-    gl.ReadPixels(0, 0, r.width, r.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
-                  images->labels.data());
-  } else {
-    images->labels.clear();
-  }
-  COGREC_CHECK(gl.GetError() == GL_NO_ERROR, "OpenGL error while rendering a view");
+  r.SetViewUniforms(request, program, shaded);
+  r.DrawInstances(request, program, shaded);
+  r.ReadBack(request, depth_only, images);
+  COGREC_CHECK(r.gl().GetError() == GL_NO_ERROR, "OpenGL error while rendering a view");
 }
 
 }  // namespace cogrec::sim
