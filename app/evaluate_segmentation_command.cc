@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -46,57 +47,74 @@ struct EvaluateSegmentationFlags {
   std::string models;
 };
 
-// The front-end parameters --set may change, by the name it takes them under.
-std::map<std::string, double*> SettableParams(recognition::FrontEndParams* p) {
-  return {{"contexts.inlier_distance_m", &p->contexts.inlier_distance_m},
-          {"contexts.max_object_height_m", &p->contexts.max_object_height_m},
-          {"contexts.min_inlier_fraction", &p->contexts.min_inlier_fraction},
-          {"segmentation.max_concave_angle_rad", &p->segmentation.max_concave_angle_rad},
-          {"segmentation.min_crease_rise_rad", &p->segmentation.min_crease_rise_rad},
-          {"segmentation.max_convex_angle_rad", &p->segmentation.max_convex_angle_rad},
-          {"segmentation.min_convex_alignment", &p->segmentation.min_convex_alignment},
-          {"segmentation.min_step_to_ray_angle_rad", &p->segmentation.min_step_to_ray_angle_rad},
-          {"segmentation.max_colour_distance", &p->segmentation.max_colour_distance},
-          {"segmentation.min_seam_colour_distance", &p->segmentation.min_seam_colour_distance},
-          {"segmentation.seam_band_m", &p->segmentation.seam_band_m},
-          {"segmentation.min_seam_outline_step_m", &p->segmentation.min_seam_outline_step_m},
-          {"segmentation.min_ledge_seam_colour_distance",
-           &p->segmentation.min_ledge_seam_colour_distance},
-          {"segmentation.min_seam_ledge_points", &p->segmentation.min_seam_ledge_points},
-          {"segmentation.min_stepped_seam_colour_distance",
-           &p->segmentation.min_stepped_seam_colour_distance},
-          {"segmentation.min_seam_facing_change", &p->segmentation.min_seam_facing_change},
-          {"segmentation.min_kept_piece_colour_distance",
-           &p->segmentation.min_kept_piece_colour_distance},
-          {"segmentation.convexity_patch_m", &p->segmentation.convexity_patch_m},
-          {"segmentation.max_patch_concave_angle_rad",
-           &p->segmentation.max_patch_concave_angle_rad},
-          {"segmentation.max_occluded_gap_m", &p->segmentation.max_occluded_gap_m},
-          {"segmentation.occlusion_margin_m", &p->segmentation.occlusion_margin_m}};
-}
-
-// The recognizer's own parameters --set may change (with --models only): the part merge and
-// the cuts. Flags take 0 or 1, counts whole numbers.
-struct RecognizerSettable {
-  std::map<std::string, double*> numbers;
-  std::map<std::string, bool*> flags;
-  std::map<std::string, int*> counts;
+// One parameter --set may change: whether it is the recognizer's own (the part merge and the
+// cuts, set with --models only) and how a value is checked and stored.
+struct Settable {
+  bool recognizer = false;
+  std::function<void(double value, const std::string& set)> assign;
 };
-RecognizerSettable SettableRecognizerParams(recognition::RecognizerParams* p) {
-  return {{{"merge_evidence_tolerance", &p->merge_evidence_tolerance},
-           {"merge_min_union_evidence", &p->merge_min_union_evidence},
-           {"split_max_whole_evidence", &p->split_max_whole_evidence},
-           {"split_min_part_evidence", &p->split_min_part_evidence},
-           {"split_evidence_gain", &p->split_evidence_gain},
-           {"split_min_side_shape_evidence", &p->split_min_side_shape_evidence},
-           {"split_side_step_m", &p->split_side_step_m},
-           {"split_min_side_part_evidence", &p->split_min_side_part_evidence}},
-          {{"merge_parts_of_one_object", &p->merge_parts_of_one_object},
-           {"split_stacked_objects", &p->split_stacked_objects},
-           {"split_touching_objects", &p->split_touching_objects}},
-          {{"split_min_part_cells", &p->split_min_part_cells},
-           {"split_min_part_points", &p->split_min_part_points},
-           {"split_screened_cuts", &p->split_screened_cuts}}};
+
+// Every parameter --set may change, by the name it takes it under: the front end's numbers, and
+// the recognizer's numbers, flags (0 or 1) and counts (whole numbers).
+std::map<std::string, Settable> SettableParams(recognition::RecognizerParams* p) {
+  std::map<std::string, Settable> out;
+  auto number = [&](const char* name, double* field, bool recognizer = false) {
+    out[name] = {recognizer, [field](double value, const std::string&) { *field = value; }};
+  };
+  auto flag = [&](const char* name, bool* field) {
+    out[name] = {true, [field](double value, const std::string& set) {
+                   if (value != 0.0 && value != 1.0) {
+                     throw InputError("--set " + set + ": give 0 or 1");
+                   }
+                   *field = value == 1.0;
+                 }};
+  };
+  auto count = [&](const char* name, int* field) {
+    out[name] = {true, [field](double value, const std::string& set) {
+                   if (value != std::floor(value) || std::abs(value) > 1e9) {
+                     throw InputError("--set " + set + ": give a whole number");
+                   }
+                   *field = static_cast<int>(value);
+                 }};
+  };
+  recognition::ContextParams& c = p->front_end.contexts;
+  number("contexts.inlier_distance_m", &c.inlier_distance_m);
+  number("contexts.max_object_height_m", &c.max_object_height_m);
+  number("contexts.min_inlier_fraction", &c.min_inlier_fraction);
+  recognition::SegmentationParams& g = p->front_end.segmentation;
+  number("segmentation.max_concave_angle_rad", &g.max_concave_angle_rad);
+  number("segmentation.min_crease_rise_rad", &g.min_crease_rise_rad);
+  number("segmentation.max_convex_angle_rad", &g.max_convex_angle_rad);
+  number("segmentation.min_convex_alignment", &g.min_convex_alignment);
+  number("segmentation.min_step_to_ray_angle_rad", &g.min_step_to_ray_angle_rad);
+  number("segmentation.max_colour_distance", &g.max_colour_distance);
+  number("segmentation.min_seam_colour_distance", &g.min_seam_colour_distance);
+  number("segmentation.seam_band_m", &g.seam_band_m);
+  number("segmentation.min_seam_outline_step_m", &g.min_seam_outline_step_m);
+  number("segmentation.min_ledge_seam_colour_distance", &g.min_ledge_seam_colour_distance);
+  number("segmentation.min_seam_ledge_points", &g.min_seam_ledge_points);
+  number("segmentation.min_stepped_seam_colour_distance", &g.min_stepped_seam_colour_distance);
+  number("segmentation.min_seam_facing_change", &g.min_seam_facing_change);
+  number("segmentation.min_kept_piece_colour_distance", &g.min_kept_piece_colour_distance);
+  number("segmentation.convexity_patch_m", &g.convexity_patch_m);
+  number("segmentation.max_patch_concave_angle_rad", &g.max_patch_concave_angle_rad);
+  number("segmentation.max_occluded_gap_m", &g.max_occluded_gap_m);
+  number("segmentation.occlusion_margin_m", &g.occlusion_margin_m);
+  number("merge_evidence_tolerance", &p->merge_evidence_tolerance, true);
+  number("merge_min_union_evidence", &p->merge_min_union_evidence, true);
+  number("split_max_whole_evidence", &p->split_max_whole_evidence, true);
+  number("split_min_part_evidence", &p->split_min_part_evidence, true);
+  number("split_evidence_gain", &p->split_evidence_gain, true);
+  number("split_min_side_shape_evidence", &p->split_min_side_shape_evidence, true);
+  number("split_side_step_m", &p->split_side_step_m, true);
+  number("split_min_side_part_evidence", &p->split_min_side_part_evidence, true);
+  flag("merge_parts_of_one_object", &p->merge_parts_of_one_object);
+  flag("split_stacked_objects", &p->split_stacked_objects);
+  flag("split_touching_objects", &p->split_touching_objects);
+  count("split_min_part_cells", &p->split_min_part_cells);
+  count("split_min_part_points", &p->split_min_part_points);
+  count("split_screened_cuts", &p->split_screened_cuts);
+  return out;
 }
 
 // The shipped recognizer parameters (front end included) with each --set NAME=VALUE applied;
@@ -104,22 +122,21 @@ RecognizerSettable SettableRecognizerParams(recognition::RecognizerParams* p) {
 recognition::RecognizerParams ParamsWithOverrides(const std::vector<std::string>& sets,
                                                   bool with_models) {
   recognition::RecognizerParams params;
-  const std::map<std::string, double*> settable = SettableParams(&params.front_end);
-  const RecognizerSettable own = SettableRecognizerParams(&params);
+  const std::map<std::string, Settable> settable = SettableParams(&params);
   for (const std::string& set : sets) {
     const std::size_t eq = set.find('=');
     const std::string name = set.substr(0, eq);
-    const bool is_own = own.numbers.count(name) + own.flags.count(name) + own.counts.count(name);
-    if (eq == std::string::npos || (!settable.count(name) && !is_own)) {
-      std::string names;
-      for (const auto& [known, value] : settable) names += (names.empty() ? "" : ", ") + known;
-      names += "; with --models also";
-      for (const auto& [known, value] : own.numbers) names += " " + known;
-      for (const auto& [known, value] : own.flags) names += " " + known;
-      for (const auto& [known, value] : own.counts) names += " " + known;
-      throw InputError("--set " + set + ": expected NAME=VALUE with NAME one of " + names);
+    const auto it = settable.find(name);
+    if (eq == std::string::npos || it == settable.end()) {
+      std::string front_end, own;
+      for (const auto& [known, how] : settable) {
+        std::string& list = how.recognizer ? own : front_end;
+        list += (list.empty() ? "" : ", ") + known;
+      }
+      throw InputError("--set " + set + ": expected NAME=VALUE with NAME one of " + front_end +
+                       "; with --models also " + own);
     }
-    if (is_own && !with_models) {
+    if (it->second.recognizer && !with_models) {
       throw InputError("--set " + set + ": " + name +
                        " is the recognizer's, which runs with --models only");
     }
@@ -131,19 +148,7 @@ recognition::RecognizerParams ParamsWithOverrides(const std::vector<std::string>
     } catch (const std::exception&) {
       throw InputError("--set " + set + ": the value is not a number");
     }
-    if (settable.count(name)) {
-      *settable.at(name) = value;
-    } else if (own.numbers.count(name)) {
-      *own.numbers.at(name) = value;
-    } else if (own.flags.count(name)) {
-      if (value != 0.0 && value != 1.0) throw InputError("--set " + set + ": give 0 or 1");
-      *own.flags.at(name) = value == 1.0;
-    } else {
-      if (value != std::floor(value) || std::abs(value) > 1e9) {
-        throw InputError("--set " + set + ": give a whole number");
-      }
-      *own.counts.at(name) = static_cast<int>(value);
-    }
+    it->second.assign(value, set);
   }
   std::string error;
   if (!params.IsValid(&error)) throw InputError("--set: " + error);
