@@ -208,6 +208,9 @@ TEST_P(RobotBackendContract, AHeadGivenTooLittleTimeReportsWhereItStopped) {
 }
 
 TEST_P(RobotBackendContract, AnAngleOutsideTheLimitsAborts) {
+  // The backends run threads (the ROS one's spinner, the bench's workers): a forked child that
+  // only runs the statement is unsafe among them, so the child runs the test again from the start.
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
   const HeadLimits limits = robot().head_limits();
   EXPECT_DEATH(robot().SetPanTilt(limits.pan_max_rad + 0.01, 0.5 * limits.tilt_max_rad),
                "outside the head's limits");
