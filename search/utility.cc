@@ -135,6 +135,12 @@ inline double FastFloor(double x) {
   return t - (t > x ? 1.0 : 0.0);
 }
 
+// p d summed over cells [ka, kb) of a column from its interleaved prefix sums `s` (of p and k p),
+// d linear in k from d_bottom with `slope`.
+inline double IntervalSum(const double* s, double d_bottom, double slope, int ka, int kb) {
+  return d_bottom * (s[2 * kb] - s[2 * ka]) + slope * (s[2 * kb + 1] - s[2 * ka + 1]);
+}
+
 }  // namespace
 
 std::vector<UtilityEvaluator::FrustumGroup> UtilityEvaluator::Frusta(
@@ -269,9 +275,7 @@ void UtilityEvaluator::ViewColumns(const ActionSpace::Cell& cell, ColumnViews* v
     const int whole_ka = static_cast<int>(FastCeil(k_lo));
     const int whole_kb = static_cast<int>(FastFloor(k_hi)) + 1;
     const double whole =
-        whole_ka < whole_kb ? d_bottom * (s[2 * whole_kb] - s[2 * whole_ka]) +
-                                  slope * (s[2 * whole_kb + 1] - s[2 * whole_ka + 1])
-                            : 0.0;
+        whole_ka < whole_kb ? IntervalSum(s, d_bottom, slope, whole_ka, whole_kb) : 0.0;
     views->column.push_back(j);
     views->k_lo.push_back(k_lo);
     views->k_hi.push_back(k_hi);
@@ -327,9 +331,8 @@ double UtilityEvaluator::Sum(const ColumnViews& views, const FrustumGroup& group
       u += views.whole[v];
       continue;
     }
-    const double* s = &sums_[2 * views.column[v] * (nz + 1)];
-    u += views.d_bottom[v] * (s[2 * kb] - s[2 * ka]) +
-         views.slope[v] * (s[2 * kb + 1] - s[2 * ka + 1]);
+    u += IntervalSum(&sums_[2 * views.column[v] * (nz + 1)], views.d_bottom[v], views.slope[v],
+                     ka, kb);
   }
   return u;
 }
@@ -398,22 +401,27 @@ void UtilityEvaluator::TileBounds(const ColumnViews& views, const std::vector<Fr
   }
 }
 
+const UtilityEvaluator::Viewed& UtilityEvaluator::ViewAndBound(
+    const ActionSpace::Cell& cell, const std::vector<FrustumGroup>& groups) const {
+  // Reused from call to call (one set a thread), so that a call does not allocate them again.
+  thread_local Viewed viewed;
+  ViewColumns(cell, &viewed.views);
+  TileBounds(viewed.views, groups, &viewed.bounds, &viewed.cuts);
+  return viewed;
+}
+
 void UtilityEvaluator::Evaluate(const ActionSpace::Cell& cell,
                                 std::vector<double>* utilities) const {
   utilities->assign(configuration_count(), 0.0);
   const std::vector<FrustumGroup> groups = Frusta(cell);
   if (groups.empty()) return;
-  // The columns' views are reused from call to call (one set a thread), so that a call does not
-  // allocate them again.
-  thread_local ColumnViews views;
-  thread_local std::vector<double> bounds;
-  thread_local std::vector<TileCut> cuts;
-  ViewColumns(cell, &views);
-  TileBounds(views, groups, &bounds, &cuts);
+  const Viewed& viewed = ViewAndBound(cell, groups);
+  const std::vector<TileCut>& cuts = viewed.cuts;
   for (const FrustumGroup& group : groups) {
     for (int f = 0; f < static_cast<int>(group.configuration.size()); ++f) {
       const int q = group.configuration[f];
-      (*utilities)[q] = Sum(views, group, f, &cuts[static_cast<std::size_t>(q) * tiles_.size()]);
+      (*utilities)[q] =
+          Sum(viewed.views, group, f, &cuts[static_cast<std::size_t>(q) * tiles_.size()]);
     }
   }
 }
@@ -427,13 +435,10 @@ UtilityEvaluator::Best UtilityEvaluator::EvaluateBest(const ActionSpace::Cell& c
     if (floor <= 0.0) best.configuration = 0;
     return best;
   }
-  // The columns' views are reused from call to call (one set a thread), so that a call does not
-  // allocate them again.
-  thread_local ColumnViews views;
-  thread_local std::vector<double> bounds;
-  thread_local std::vector<TileCut> cuts;
-  ViewColumns(cell, &views);
-  TileBounds(views, groups, &bounds, &cuts);
+  const Viewed& viewed = ViewAndBound(cell, groups);
+  const ColumnViews& views = viewed.views;
+  const std::vector<double>& bounds = viewed.bounds;
+  const std::vector<TileCut>& cuts = viewed.cuts;
   // Where each configuration is in the groups.
   std::vector<std::pair<int, int>> where(configuration_count(), {-1, -1});
   for (int g = 0; g < static_cast<int>(groups.size()); ++g) {

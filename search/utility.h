@@ -106,6 +106,15 @@ class UtilityEvaluator {
              const TileCut* cuts) const;
   double Sum(const ColumnViews& views, const FrustumGroup& group, int f,
              const TileCut* cuts) const;
+  // The columns' views of `cell` and the tile bounds and cuts of `groups`, in a set of this
+  // thread's that the next call overwrites.
+  struct Viewed {
+    ColumnViews views;
+    std::vector<double> bounds;
+    std::vector<TileCut> cuts;
+  };
+  const Viewed& ViewAndBound(const ActionSpace::Cell& cell,
+                             const std::vector<FrustumGroup>& groups) const;
 
   // Squares of kTileColumns x kTileColumns cells of the floor plane (world-aligned) and the
   // active columns in each: their xy bounds, the range of their base shifts and the prefix sums

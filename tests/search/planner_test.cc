@@ -109,12 +109,15 @@ TEST_F(SearchPaperSituationTest, NextBestPoseLooksIntoTheSlotFromItsOpenSide) {
   EXPECT_GT(facing, 20);
 }
 
-// EvaluateBest is Evaluate's first largest value, bit for bit, for every standing cell, with the
-// occlusion ranges and without; with a floor it leaves out exactly the cells whose best is below
-// it, and of the rest still gives the best (its tile bounds prune, they never change the answer).
+// EvaluateBest is Evaluate's first largest value, bit for bit, for every 7th standing cell, with
+// the occlusion ranges and without; with a floor it leaves out exactly the cells whose best is
+// below it, and of the rest still gives the best (its tile bounds prune, they never change the
+// answer). That Evaluate's values are those of the full evaluation before the bounds is
+// PlannerRegressionTest's.
 TEST_F(SearchPaperSituationTest, BestConfigurationIsEvaluatesFirstLargest) {
   const SearchParams& params = search_->params();
-  for (const OcclusionMap* occlusion : {&search_->occlusion(), static_cast<const OcclusionMap*>(nullptr)}) {
+  const OcclusionMap* const with_and_without[] = {&search_->occlusion(), nullptr};
+  for (const OcclusionMap* occlusion : with_and_without) {
     const UtilityEvaluator evaluator(search_->space(), occlusion, Provisional(), 0, 1.0, camera_,
                                      params.action_space.pans_rad, params.action_space.tilts_rad);
     std::vector<double> u;
