@@ -1,6 +1,7 @@
 #include "recognition/cloud_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -58,7 +59,8 @@ long HeaderInteger(const std::string& path, const std::string& key, const std::s
 
 // Checks the PCD header (v0.7, as PCL writes it) before PCL reads the file: PCL 1.13's reader
 // crashes on a file without one (an empty file, a binary one) and on headers whose lines repeat,
-// come out of order or hold values of the wrong kind (found by fuzz/pcd_reader_fuzz). Every key
+// come out of order or hold values of the wrong kind, and on a line of a lone "\r" before FIELDS
+// (all found by fuzz/pcd_reader_fuzz). No blank line that is not empty (anywhere); every key
 // at most once, FIELDS before SIZE, TYPE and COUNT, each of those with one value a field, sizes
 // 1, 2, 4 or 8, types I, U or F, POINTS = WIDTH x HEIGHT, DATA ascii, binary or
 // binary_compressed; nothing else but comments.
@@ -67,6 +69,15 @@ void CheckPcdHeader(const std::string& path) {
   std::map<std::string, std::vector<std::string>> entries;  // header key -> its values
   std::string line;
   for (int k = 0; k < 64 && !entries.count("DATA") && std::getline(in, line); ++k) {
+    // PCL skips only lines that are empty; it takes one of blanks for something else, and on a
+    // lone carriage return (the blank line of a CRLF file) before FIELDS it crashes.
+    if (!line.empty() && std::all_of(line.begin(), line.end(), [](unsigned char c) {
+          return std::isspace(c) != 0;
+        })) {
+      throw InputError(path + ": its header's line " + std::to_string(k + 1) +
+                       " is blank but not empty (spaces, tabs or a carriage return); PCL reads "
+                       "no further header there");
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream words(line);

@@ -90,6 +90,25 @@ TEST(LoadOrganizedPcd, AHeaderThatPclCrashesOnIsRejectedFirst) {
   EXPECT_EQ(MessageOf(path), path + ": its header has an unknown line 'FIEL?S'");
 }
 
+// Found by fuzz/pcd_reader_fuzz in the CI run of stop 28: a header line of a lone carriage return
+// before FIELDS (the blank line of a file with CRLF line ends) makes PCL 1.13's reader read a null
+// pointer; a blank line that is not empty is rejected anywhere in the header.
+TEST(LoadOrganizedPcd, ABlankLineThatIsNotEmptyIsRejectedFirst) {
+  const std::string path =
+      std::string(COGREC_SOURCE_DIR) + "/fuzz/corpus/pcd/regression-carriage-return-line.pcd";
+  ASSERT_TRUE(fs::exists(path));
+  const std::string blank = " is blank but not empty (spaces, tabs or a carriage return); PCL "
+                            "reads no further header there";
+  EXPECT_EQ(MessageOf(path), path + ": its header's line 1" + blank);
+  const std::string crlf = "# a file with CRLF line ends\r\n\r\nVERSION 0.7\r\nFIELDS x y z rgb\r\n";
+  const fs::path written = WriteHeader("crlf_blank", crlf);
+  EXPECT_EQ(MessageOf(written.string()), written.string() + ": its header's line 2" + blank);
+  fs::remove(written);
+  const fs::path spaces = WriteHeader("spaces", kFields + "  \t\nWIDTH 640\n");
+  EXPECT_EQ(MessageOf(spaces.string()), spaces.string() + ": its header's line 5" + blank);
+  fs::remove(spaces);
+}
+
 TEST(LoadOrganizedPcd, HeaderLinesMustBeKnownOnceAndInOrder) {
   const std::string tail = "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary\n";
   struct Case {
