@@ -108,9 +108,11 @@ std::map<std::string, Settable> SettableParams(recognition::RecognizerParams* p)
   number("split_min_side_shape_evidence", &p->split_min_side_shape_evidence, true);
   number("split_side_step_m", &p->split_side_step_m, true);
   number("split_min_side_part_evidence", &p->split_min_side_part_evidence, true);
+  number("split_min_upper_part_height_m", &p->split_min_upper_part_height_m, true);
   flag("merge_parts_of_one_object", &p->merge_parts_of_one_object);
   flag("split_stacked_objects", &p->split_stacked_objects);
   flag("split_touching_objects", &p->split_touching_objects);
+  flag("split_lower_top_hidden", &p->split_lower_top_hidden);
   count("split_min_part_cells", &p->split_min_part_cells);
   count("split_min_part_points", &p->split_min_part_points);
   count("split_screened_cuts", &p->split_screened_cuts);

@@ -80,9 +80,20 @@ ObjectSegment SegmentOfCells(const Octree& octree, const OrganizedCloud& cloud,
   return part;
 }
 
+// The geometric features of an object's top layer, which another object standing on it hides
+// (Feature order, the order of GeometricFeatures::AsArray).
+bool OfTheTop(int k) {
+  const Feature f = static_cast<Feature>(k);
+  return f == Feature::kTopArea || f == Feature::kTopWidth || f == Feature::kTopLength ||
+         f == Feature::kBodyTopWidth || f == Feature::kTopConcaveIndex;
+}
+
 // The strongest evidence any model has from the nine geometric numbers alone (the log of
-// equation (1)'s ratio over those rows, without occlusion or environment confidence).
-double GeometricEvidence(const ObjectModelSet& models, const GeometricFeatures& features) {
+// equation (1)'s ratio over those rows, without occlusion or environment confidence); without
+// the top layer's when `top_hidden`.
+
+double GeometricEvidence(const ObjectModelSet& models, const GeometricFeatures& features,
+                         bool top_hidden = false) {
   const std::array<double, GeometricFeatures::kCount> x = features.AsArray();
   const std::size_t n = models.objects.size();
   std::vector<std::array<double, GeometricFeatures::kCount>> log_l(n);
@@ -95,6 +106,7 @@ double GeometricEvidence(const ObjectModelSet& models, const GeometricFeatures& 
   for (std::size_t i = 0; i < n; ++i) {
     double e = 0.0;
     for (int k = 0; k < GeometricFeatures::kCount; ++k) {
+      if (top_hidden && OfTheTop(k)) continue;
       double rival = -std::numeric_limits<double>::infinity();
       for (std::size_t j = 0; j < n; ++j) {
         if (j != i) rival = std::max(rival, log_l[j][k]);
@@ -158,6 +170,10 @@ bool RecognizerParams::IsValid(std::string* error) const {
     if (error != nullptr) *error = "split_min_side_shape_evidence: must be a number";
     return false;
   }
+  if (!(split_min_upper_part_height_m >= 0.0 && std::isfinite(split_min_upper_part_height_m))) {
+    if (error != nullptr) *error = "split_min_upper_part_height_m: must be a length of at least 0";
+    return false;
+  }
   if (std::isnan(split_max_whole_evidence)) {
     if (error != nullptr) *error = "split_max_whole_evidence: must be a number";
     return false;
@@ -217,6 +233,13 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   for (int f = 0; f < kFeatureCount; ++f) {
     object.occlusion_confidence[f] =
         FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
+  }
+  // An object that carries another has its top hidden: what its top layer shows is the other's
+  // foot, so those features count for nothing.
+  if (segment.carries_object) {
+    for (int f = 0; f < kGeometricFeatureCount; ++f) {
+      if (OfTheTop(f)) object.occlusion_confidence[f] = 0.0;
+    }
   }
   ms->occlusion += MsSince(start);
 
@@ -334,8 +357,8 @@ class CutScreen {
 
   // The trial with `first` and `second` as parts, standing at the given heights; nullopt when a
   // part is too small or its shape's evidence is below `floor`.
-  std::optional<CutTrial> Trial(std::vector<int> first, double first_base, std::vector<int> second,
-                                double second_base,
+  std::optional<CutTrial> Trial(std::vector<int> first, double first_base, bool first_carries,
+                                std::vector<int> second, double second_base, bool second_carries,
                                 double floor = -std::numeric_limits<double>::infinity()) const {
     const int min_cells = params_.split_min_part_cells;
     if (static_cast<int>(first.size()) < min_cells ||
@@ -343,8 +366,8 @@ class CutScreen {
       return std::nullopt;
     }
     CutTrial trial;
-    trial.first = CellsOnly(std::move(first), first_base);
-    trial.second = CellsOnly(std::move(second), second_base);
+    trial.first = CellsOnly(std::move(first), first_base, first_carries);
+    trial.second = CellsOnly(std::move(second), second_base, second_carries);
     if (trial.first.point_count < params_.split_min_part_points ||
         trial.second.point_count < params_.split_min_part_points) {
       return std::nullopt;
@@ -357,8 +380,9 @@ class CutScreen {
   }
 
  private:
-  ObjectSegment CellsOnly(std::vector<int> cells, double base_height_m) const {
+  ObjectSegment CellsOnly(std::vector<int> cells, double base_height_m, bool carries) const {
     ObjectSegment part;
+    part.carries_object = carries;
     for (int c : cells) part.point_count += cs_.octree.cell(c).point_count;
     part.cells = std::move(cells);
     part.base_height_m = base_height_m;
@@ -366,7 +390,8 @@ class CutScreen {
   }
   double ShapeEvidence(const ObjectSegment& part) const {
     const Context context = Raised(cs_.context, part.base_height_m);
-    return GeometricEvidence(models_, ComputeGeometricFeatures(cs_.octree, part, context));
+    return GeometricEvidence(models_, ComputeGeometricFeatures(cs_.octree, part, context),
+                             part.carries_object);
   }
 
   const ContextSegments& cs_;
@@ -393,12 +418,17 @@ std::vector<CutTrial> StackCuts(const ContextSegments& cs, const ObjectSegment& 
     heights.push_back(cs.context.HeightOf(cs.octree.cell(c).mean_C.cast<double>()) - base);
   }
   std::vector<CutTrial> trials;
+  const double top = heights.empty() ? 0.0 : *std::max_element(heights.begin(), heights.end());
   for (double height : cuts) {
+    // What stands on the lower part is a whole object, its top in view: not a thin slab.
+    if (top - height < params.split_min_upper_part_height_m) continue;
     std::vector<int> lower, upper;
     for (std::size_t i = 0; i < heights.size(); ++i) {
       (heights[i] < height ? lower : upper).push_back(segment.cells[i]);
     }
-    if (auto trial = screen.Trial(std::move(lower), base, std::move(upper), base + height)) {
+    // The upper part stands on the lower and hides its top.
+    if (auto trial = screen.Trial(std::move(lower), base, params.split_lower_top_hidden,
+                                  std::move(upper), base + height, segment.carries_object)) {
       trials.push_back(std::move(*trial));
     }
   }
@@ -432,8 +462,9 @@ std::vector<CutTrial> SideCuts(const ContextSegments& cs, const ObjectSegment& s
     for (std::size_t i = 0; i < n; ++i) {
       (along[i] < at ? first : second).push_back(segment.cells[i]);
     }
-    if (auto trial = screen.Trial(std::move(first), segment.base_height_m, std::move(second),
-                                  segment.base_height_m, params.split_min_side_shape_evidence)) {
+    if (auto trial = screen.Trial(std::move(first), segment.base_height_m, segment.carries_object,
+                                  std::move(second), segment.base_height_m, segment.carries_object,
+                                  params.split_min_side_shape_evidence)) {
       trial->side = true;
       trials.push_back(std::move(*trial));
     }
@@ -474,9 +505,11 @@ void Recognizer::CutUnexplainedSegments(const OrganizedCloud& cloud, const Camer
         parts[s] = SegmentOfCells(cs->octree, cloud, std::move(trial.first.cells));
         parts[s].id = segments[s].id;
         parts[s].base_height_m = trial.first.base_height_m;
+        parts[s].carries_object = trial.first.carries_object;
         parts.push_back(SegmentOfCells(cs->octree, cloud, std::move(trial.second.cells)));
         parts.back().id = static_cast<int>(segments.size()) + 1;
         parts.back().base_height_m = trial.second.base_height_m;
+        parts.back().carries_object = trial.second.carries_object;
         // The weaker part decides: the first is analysed first, the second only if it passes.
         const auto passes = [&](double evidence) {
           return evidence >= part_floor &&

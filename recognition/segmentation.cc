@@ -755,6 +755,7 @@ ObjectSegment JoinSegments(const ObjectSegment& a, const ObjectSegment& b) {
   std::sort(whole.pixels.begin(), whole.pixels.end());
   whole.id = std::min(a.id, b.id);
   whole.base_height_m = std::min(a.base_height_m, b.base_height_m);
+  whole.carries_object = a.carries_object || b.carries_object;
   return whole;
 }
 

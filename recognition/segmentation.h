@@ -145,6 +145,9 @@ struct ObjectSegment {
   // Height above the context of what the segment stands on: 0 on the context; the lower
   // object's top for the upper part of a stack the recognizer cut (Recognizer, split).
   double base_height_m = 0.0;
+  // True for the lower part of a stack the recognizer cut: another object stands on its top and
+  // hides it, so what is measured of its top layer is the other's foot, not its own top.
+  bool carries_object = false;
 };
 
 // cloud and intrinsics: the frame the octree was built from, for the occlusion test; sensor: its

@@ -146,6 +146,9 @@ TEST(RecognizerParamsTest, NamesTheCutSettingItRejects) {
   params.split_screened_cuts = 0;
   EXPECT_EQ(error_of(params), "split_screened_cuts: must be at least 1");
   params = {};
+  params.split_min_upper_part_height_m = -0.01;
+  EXPECT_EQ(error_of(params), "split_min_upper_part_height_m: must be a length of at least 0");
+  params = {};
   params.split_min_part_points = 0;
   EXPECT_EQ(error_of(params), "split_min_part_points: must be at least 1");
   EXPECT_THROW(Recognizer(params, std::nullopt), InputError);
