@@ -1,6 +1,7 @@
 #include "recognition/recognizer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "recognition/feature_models.h"
 #include "recognition/fusion.h"
 #include "recognition/geometric_features.h"
+#include "recognition/occlusion_boundary.h"
 #include "recognition/scene_builder.h"
 #include "recognition/sift_features.h"
 
@@ -80,18 +82,30 @@ ObjectSegment SegmentOfCells(const Octree& octree, const OrganizedCloud& cloud,
   return part;
 }
 
-// The geometric features of an object's top layer, which another object standing on it hides
-// (Feature order, the order of GeometricFeatures::AsArray).
+// `summary` of an object that carries another (ObjectSegment::carries_object): its top layer is
+// hidden whole, by the object standing on it, whatever the image's occlusion boundary says.
+OcclusionSummary WithTopLayerHidden(OcclusionSummary summary) {
+  summary.layer_fraction[static_cast<int>(Layer::kTop)] = 1.0;
+  return summary;
+}
+
+// Whether geometric feature k (Feature order, the order of GeometricFeatures::AsArray) is one
+// that a hidden top layer leaves unmeasured: FeatureConfidence's rule, asked once.
 bool OfTheTop(int k) {
-  const Feature f = static_cast<Feature>(k);
-  return f == Feature::kTopArea || f == Feature::kTopWidth || f == Feature::kTopLength ||
-         f == Feature::kBodyTopWidth || f == Feature::kTopConcaveIndex;
+  static const std::array<bool, kGeometricFeatureCount> of_the_top = [] {
+    std::array<bool, kGeometricFeatureCount> of{};
+    const OcclusionSummary hidden = WithTopLayerHidden({});
+    for (int f = 0; f < kGeometricFeatureCount; ++f) {
+      of[f] = FeatureConfidence(static_cast<Feature>(f), hidden) == 0.0;
+    }
+    return of;
+  }();
+  return of_the_top[k];
 }
 
 // The strongest evidence any model has from the nine geometric numbers alone (the log of
 // equation (1)'s ratio over those rows, without occlusion or environment confidence); without
 // the top layer's when `top_hidden`.
-
 double GeometricEvidence(const ObjectModelSet& models, const GeometricFeatures& features,
                          bool top_hidden = false) {
   const std::array<double, GeometricFeatures::kCount> x = features.AsArray();
@@ -230,16 +244,13 @@ RecognizedObject Recognizer::Analyse(const OrganizedCloud& cloud, const CameraIn
   auto start = Clock::now();
   object.occlusion = FindOcclusionBoundary(cloud, K, context, octree, segment, segments,
                                            params_.occlusion);
-  for (int f = 0; f < kFeatureCount; ++f) {
-    object.occlusion_confidence[f] =
-        FeatureConfidence(static_cast<Feature>(f), object.occlusion.summary);
-  }
   // An object that carries another has its top hidden: what its top layer shows is the other's
-  // foot, so those features count for nothing.
-  if (segment.carries_object) {
-    for (int f = 0; f < kGeometricFeatureCount; ++f) {
-      if (OfTheTop(f)) object.occlusion_confidence[f] = 0.0;
-    }
+  // foot, so the features of the top count for nothing.
+  const OcclusionSummary summary = segment.carries_object
+                                       ? WithTopLayerHidden(object.occlusion.summary)
+                                       : object.occlusion.summary;
+  for (int f = 0; f < kFeatureCount; ++f) {
+    object.occlusion_confidence[f] = FeatureConfidence(static_cast<Feature>(f), summary);
   }
   ms->occlusion += MsSince(start);
 
@@ -497,19 +508,21 @@ void Recognizer::CutUnexplainedSegments(const OrganizedCloud& cloud, const Camer
       }
       double best = -std::numeric_limits<double>::infinity();
       std::vector<ObjectSegment> best_segments;
+      // A screened part (cells, base and what it carries) with its pixels gathered.
+      const auto whole_part = [&](ObjectSegment part, int id) {
+        ObjectSegment whole = SegmentOfCells(cs->octree, cloud, std::move(part.cells));
+        whole.id = id;
+        whole.base_height_m = part.base_height_m;
+        whole.carries_object = part.carries_object;
+        return whole;
+      };
       for (CutTrial& trial : trials) {
         const double part_floor = trial.side ? params_.split_min_side_part_evidence
                                              : params_.split_min_part_evidence;
         // The parts in the list in place of the whole: the first at s, the second last.
         std::vector<ObjectSegment> parts = segments;
-        parts[s] = SegmentOfCells(cs->octree, cloud, std::move(trial.first.cells));
-        parts[s].id = segments[s].id;
-        parts[s].base_height_m = trial.first.base_height_m;
-        parts[s].carries_object = trial.first.carries_object;
-        parts.push_back(SegmentOfCells(cs->octree, cloud, std::move(trial.second.cells)));
-        parts.back().id = static_cast<int>(segments.size()) + 1;
-        parts.back().base_height_m = trial.second.base_height_m;
-        parts.back().carries_object = trial.second.carries_object;
+        parts[s] = whole_part(std::move(trial.first), segments[s].id);
+        parts.push_back(whole_part(std::move(trial.second), static_cast<int>(segments.size()) + 1));
         // The weaker part decides: the first is analysed first, the second only if it passes.
         const auto passes = [&](double evidence) {
           return evidence >= part_floor &&

@@ -83,10 +83,10 @@ struct RecognizerParams {
   // its top layer's five features are not used (held out, stacked objects found 746 -> 776 of
   // 847 with the height below; docs/recognition.md, "Hidden tops").
   bool split_lower_top_hidden = true;
-  // The upper part must rise at least this far above
-  // the cut: a whole object stands there, not a slab of the lower object's top (the shortest
-  // model, the bowl, is 6.5 cm). 5 and 6 cm found the most on seed 3 and all of mOSD, 6 cm one
-  // more on seed 5; 5 cm keeps a margin below the bowl (docs/recognition.md, "Hidden tops").
+  // The upper part must rise at least this far above the cut: a whole object stands there, not
+  // a slab of the lower object's top (the shortest model, the bowl, is 6.5 cm). 5 and 6 cm found
+  // the most on seed 3 and all of mOSD, 6 cm one more on seed 5; 5 cm keeps a margin below the
+  // bowl (docs/recognition.md, "Hidden tops").
   double split_min_upper_part_height_m = 0.05;
 
   // False, with a message naming the field and the rule, when a value is out of range.
