@@ -198,11 +198,21 @@ std::optional<TargetInView> EvaluateLook(const LookRecord& look, const LabelName
 struct RunRobot {
   RunRobot(const Scenario& scenario, const RunOptions& options, unsigned seed) {
     if (scenario.backend == Scenario::Backend::kSim) {
-      sim::TestBenchOptions bench_options;
-      bench_options.context = options.context;
-      bench_options.seed = seed;
-      bench = std::make_unique<sim::TestBench>(scenario.world, bench_options);
-      sim = std::make_unique<sim::SimBackend>(bench.get());
+      if (options.bench != nullptr) {
+        std::error_code error;
+        COGREC_CHECK(options.bench->seed() == seed &&
+                         fs::equivalent(options.bench->world().file, scenario.world.file, error),
+                     "RunOptions.bench: a bench of another world file or seed");
+        bench = options.bench;
+        bench->RestartFrames();
+      } else {
+        sim::TestBenchOptions bench_options;
+        bench_options.context = options.context;
+        bench_options.seed = seed;
+        own_bench = std::make_unique<sim::TestBench>(scenario.world, bench_options);
+        bench = own_bench.get();
+      }
+      sim = std::make_unique<sim::SimBackend>(bench);
       backend = sim.get();
       return;
     }
@@ -213,7 +223,8 @@ struct RunRobot {
   // The head's kinematics, from the URDF.
   const sim::RobotModel& kinematics() const { return bench ? bench->robot() : *urdf; }
 
-  std::unique_ptr<sim::TestBench> bench;
+  sim::TestBench* bench = nullptr;  // own_bench's or the options'
+  std::unique_ptr<sim::TestBench> own_bench;
   std::unique_ptr<sim::SimBackend> sim;
   std::optional<sim::RobotModel> urdf;
   std::unique_ptr<RobotBackend> hw_backend;
@@ -370,7 +381,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options) {
   inputs.camera = CameraModelOf(run_robot.kinematics(), robot);
   const ErrandParams errand_params = ErrandParamsOf(scenario);
   const BasePose2d start_pose = robot.base_pose();
-  sim::TestBench* bench = run_robot.bench.get();
+  sim::TestBench* bench = run_robot.bench;
 
   // Half-size copies of each pose's pictures for summary.png.
   std::vector<cv::Mat> summary_columns;

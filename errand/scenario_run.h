@@ -14,6 +14,7 @@
 #include "sim/catalogue.h"
 #include "sim/gl/gl_context.h"
 #include "sim/robot_model.h"
+#include "sim/test_bench.h"
 
 namespace cogrec::errand {
 
@@ -40,6 +41,10 @@ struct RunOptions {
   std::string models_path;  // object models from `cogrec train`
   // Models already read (a study reads them once per process); models_path is then not read.
   const recognition::ObjectModelSet* models = nullptr;
+  // A bench already settled from the scenario's world file with the run's seed (a study's, which
+  // the planners of a world share): the run restarts its frames at 0 and is then the run a bench
+  // of its own would give. Null: the run starts its own. Must outlive the run.
+  sim::TestBench* bench = nullptr;
   // Report directory, written whole or not at all; empty writes none.
   std::string out_dir;
   // One line per pose on stderr.

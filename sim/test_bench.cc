@@ -51,7 +51,8 @@ TestBench::TestBench(WorldConfig world, const TestBenchOptions& options)
   std::map<std::string, int> mesh_ids;
   for (const auto& [name, mesh] : meshes) {
     mesh_ids[name] = renderer_->AddMesh(mesh);
-    mesh_centre_O_[name] = 0.5 * (mesh.BoundsMin() + mesh.BoundsMax()).cast<double>();
+    mesh_bounds_O_[name] = Eigen::AlignedBox3d(mesh.BoundsMin().cast<double>(),
+                                               mesh.BoundsMax().cast<double>());
   }
   for (const SettledObject& object : physics_->objects()) {
     instances.push_back(
@@ -95,7 +96,7 @@ std::vector<std::uint16_t> TestBench::RenderLabels(const RigidTransform& X_WC) {
 TestBench::~TestBench() = default;
 
 Eigen::Vector3d TestBench::ObjectCentreW(const SettledObject& object) const {
-  return object.X_WO * mesh_centre_O_.at(object.model);
+  return object.X_WO * mesh_bounds_O_.at(object.model).center();
 }
 
 namespace {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/rgbd_frame.h"
 #include "sim/catalogue.h"
 #include "sim/gl/gl_context.h"
@@ -51,6 +53,11 @@ class TestBench {
   unsigned seed() const { return seed_; }
   // Ground truth for evaluators: the centre of an object's mesh bounding box in the world [m].
   Eigen::Vector3d ObjectCentreW(const SettledObject& object) const;
+  // Ground truth for evaluators: the bounding box of an object model's mesh in its own frame O
+  // [m] (the world's models only).
+  const Eigen::AlignedBox3d& ModelBoundsO(const std::string& model) const {
+    return mesh_bounds_O_.at(model);
+  }
 
   // Ground truth for evaluators: how many pixels of the RGB camera at X_WC (the optical frame a
   // capture reports) show the object labelled `label` when it is drawn alone, with nothing in
@@ -60,6 +67,10 @@ class TestBench {
   // Ground truth for evaluators: the instance labels of the whole scene seen by the RGB camera at
   // X_WC (no sensor effects, no colour or depth drawn). The bench's frames are not affected.
   std::vector<std::uint16_t> RenderLabels(const RigidTransform& X_WC);
+
+  // Starts the frame sequence again at frame 0: the next captures are those of a bench just
+  // built from the same world and seed.
+  void RestartFrames() { frame_count_ = 0; }
 
   // Renders the Kinect for a base pose and pan/tilt [rad]. Frame k of the bench draws its noise
   // from (seed, k): the same sequence of captures gives the same frames.
@@ -109,7 +120,7 @@ class TestBench {
   std::unique_ptr<Renderer> renderer_;
   std::vector<RenderInstance> instances_;  // everything the renderer draws
   std::uint64_t frame_count_ = 0;
-  std::map<std::string, Eigen::Vector3d> mesh_centre_O_;  // bounding-box centre per model
+  std::map<std::string, Eigen::AlignedBox3d> mesh_bounds_O_;  // bounding box per model
 };
 
 }  // namespace cogrec::sim

@@ -18,6 +18,7 @@ target_compile_definitions(cogrec_study_report PRIVATE
 # The runner: study files, the world generator, findability from rendered labels, trials.
 add_library(cogrec_study
   findability.cc
+  planning_trial.cc
   study_file.cc
   study_runner.cc
   trial_runner.cc

@@ -37,6 +37,10 @@ std::vector<std::string> Names(const YamlReader& reader, const std::string& key)
 
 }  // namespace
 
+const char* ToString(StudyMode mode) {
+  return mode == StudyMode::kPlanningOnly ? "planning_only" : "full";
+}
+
 std::uint32_t Fnv1a32(const std::string& text) {
   std::uint32_t h = 2166136261u;
   for (unsigned char c : text) h = (h ^ c) * 16777619u;
@@ -66,6 +70,12 @@ StudyConfig LoadStudy(const std::string& path) {
   const int seed = top.Integer("seed", 1);
   if (seed < 0) top.Fail("seed", "must be a whole number >= 0");
   study.seed = static_cast<unsigned>(seed);
+  const std::string mode = top.String("mode", ToString(StudyMode::kFull));
+  if (mode == ToString(StudyMode::kPlanningOnly)) {
+    study.mode = StudyMode::kPlanningOnly;
+  } else if (mode != ToString(StudyMode::kFull)) {
+    top.Fail("mode", "'" + mode + "' is not a mode (valid: full, planning_only)");
+  }
   study.trials = top.Integer("trials", 1);
   if (study.trials < 1 || study.trials > 100000) top.Fail("trials", "must be in [1, 100000]");
 
@@ -139,6 +149,7 @@ nlohmann::json StudyJson(const StudyConfig& study, int shard_index, int shard_co
           {"file", std::filesystem::absolute(study.file).lexically_normal().string()},
           {"file_hash", hash},
           {"seed", study.seed},
+          {"mode", ToString(study.mode)},
           {"max_poses", study.max_poses},
           {"confirmation_threshold", study.confirmation_threshold},
           {"planners", study.planners},

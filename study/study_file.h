@@ -18,12 +18,21 @@ struct Condition {
   WorldDistribution worlds;
 };
 
+// How a study's trials look (docs/studies.md, "Planning only").
+enum class StudyMode {
+  kFull,          // every look rendered by the bench and recognised
+  kPlanningOnly,  // looks synthesized from the true boxes; the target recognised at the detection
+                  // model's rate (study/planning_trial.h)
+};
+const char* ToString(StudyMode mode);
+
 // A study file (docs/studies.md, "Study files"), loaded and validated.
 struct StudyConfig {
   std::string file;
   std::string name;
   std::uint64_t file_hash = 0;  // FNV-1a of the file's bytes: a resumed study must be the same
   unsigned seed = 1;
+  StudyMode mode = StudyMode::kFull;
   int trials = 1;  // worlds per (condition, target)
   int max_poses = 10;
   double confirmation_threshold = 0.9;

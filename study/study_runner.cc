@@ -273,13 +273,17 @@ StudyRunSummary RunStudy(const StudyConfig& study, const StudyRunOptions& option
                      std::to_string(options.shard_index) + "/" +
                      std::to_string(options.shard_count));
   }
-  if (!fs::is_regular_file(options.models_path)) {
-    throw InputError("object models " + options.models_path +
-                     ": no such file; build them (`ninja -C build object_models`) or pass "
-                     "--models FILE");
+  // Read before anything is written: a bad models file leaves no directory behind. A
+  // planning-only study recognises nothing and reads none.
+  recognition::ObjectModelSet models;
+  if (study.mode == StudyMode::kFull) {
+    if (!fs::is_regular_file(options.models_path)) {
+      throw InputError("object models " + options.models_path +
+                       ": no such file; build them (`ninja -C build object_models`) or pass "
+                       "--models FILE");
+    }
+    models = recognition::ReadObjectModels(options.models_path);
   }
-  // Read before anything is written: a bad models file leaves no directory behind.
-  const recognition::ObjectModelSet models = recognition::ReadObjectModels(options.models_path);
   const fs::path dir = PrepareDirectory(study, options);
 
   std::set<int> done;

@@ -10,7 +10,9 @@
 #include "core/input_error.h"
 #include "errand/scenario.h"
 #include "errand/scenario_run.h"
+#include "search/detection_model.h"
 #include "sim/test_bench.h"
+#include "study/planning_trial.h"
 #include "sim/world_writer.h"
 
 namespace cogrec::study {
@@ -69,6 +71,10 @@ void WriteScenario(const StudyConfig& study, const WorldKey& key, const std::str
   out << "# World " << key.world << " of study '" << study.name << "' (" << study.file
       << "): condition " << study.conditions[key.condition].name << ", run " << key.run
       << ".\n# Rerun one trial alone: cogrec run " << dir << "/scenario.yaml --planner P --out DIR\n";
+  if (study.mode == StudyMode::kPlanningOnly) {
+    out << "# The study ran its trials planning only (docs/studies.md); cogrec run renders and "
+           "recognises.\n";
+  }
   out << "name: " << study.name << "_w" << key.world << "\n";
   out << "world: world.yaml\n";
   out << "target: " << study.targets[key.target] << "\n";
@@ -123,6 +129,41 @@ std::string TrialRunner::Relative(std::string message) const {
   return message;
 }
 
+void TrialRunner::RunPlanningOnly(const errand::Scenario& scenario, const sim::TestBench& bench,
+                                  const WorldKey& key, int planner, double light_scale,
+                                  nlohmann::json* line) const {
+  const sim::WorldConfig& world = bench.world();
+  PlanningTrialInputs in;
+  in.world = errand::SearchWorldOf(world);
+  in.target = errand::TargetPriorOf(world, sim::LoadCatalogue(world.catalogue_path),
+                                    scenario.target);
+  in.camera = errand::CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
+                                    bench.kinect().params().MinRangeM(),
+                                    bench.kinect().params().MaxRangeM());
+  in.detection = search::LoadDetectionModel(scenario.detection_model_path);
+  in.search = scenario.search;
+  in.search.planner = study_.planners[planner];
+  in.search.random.seed = scenario.seed;
+  in.start = {world.robot.start_x_m, world.robot.start_y_m, world.robot.start_yaw_rad};
+  in.boxes = TrueBoxes(bench, scenario.target, &in.target_box);
+  // The world's lights are scaled by the draw; the recognizer's measure is 1 in an ordinary lit
+  // room.
+  in.light = light_scale;
+  in.seed = key.seed;
+  const PlanningTrialResult r = RunPlanningTrial(in);
+  (*line)["found"] = r.found;
+  (*line)["poses"] = r.poses;
+  (*line)["path_length_m"] = r.path_length_m;
+  (*line)["status"] = search::ToString(r.status);
+  if (r.estimate_W && in.target_box >= 0) {
+    const double error_m = (*r.estimate_W - in.boxes[in.target_box].center_W).norm();
+    (*line)["error_m"] = error_m;
+    (*line)["wrong_object"] = error_m > study_.wrong_object_m;
+  }
+  (*line)["capture_s"] = r.observation_ms / 1000.0;
+  (*line)["planning_s"] = r.planning_ms / 1000.0;
+}
+
 void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Emit& emit) {
   const WorldKey key = KeyOf(study_, world);
   const std::string dir = WorldDir(out_dir_, world);
@@ -140,6 +181,9 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
   Findability findability;
   std::string rejected;
   bool settled = false;
+  // The settled world of the findability renders, which every trial of the world then runs on.
+  std::unique_ptr<sim::TestBench> bench;
+  double light_scale = 1.0;
   try {
     fs::create_directories(dir);
     const WorldGenerator& generator = GeneratorFor(key);
@@ -157,8 +201,10 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
       try {
         sim::TestBenchOptions options;
         options.context = context_;
-        sim::TestBench bench(sim::LoadWorldConfig(path), options);
-        findability = EvaluateFindability(&bench, target, drawn.target_table, study_.findable);
+        bench = std::make_unique<sim::TestBench>(sim::LoadWorldConfig(path), options);
+        findability = EvaluateFindability(bench.get(), target, drawn.target_table,
+                                          study_.findable);
+        light_scale = drawn.light_scale;
         settled = true;
       } catch (const InputError& e) {
         rejected = e.what();
@@ -191,10 +237,19 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
     const auto start = Clock::now();
     try {
       if (!scenario) throw InputError(scenario_error);
+      if (study_.mode == StudyMode::kPlanningOnly) {
+        RunPlanningOnly(*scenario, *bench, key, p, light_scale, &line);
+        line["wall_time_s"] = SecondsSince(start);
+        line["world_time_s"] = world_time_s;
+        emit(line);
+        continue;
+      }
       errand::RunOptions options;
       options.planner = study_.planners[p];
       options.context = context_;
       options.models = models_;
+      // The bench of the ground truth: the world is settled once for all its planners.
+      options.bench = bench.get();
       const errand::RunOutcome outcome = errand::RunScenario(*scenario, options);
       const errand::ErrandResult& r = outcome.result;
       line["found"] = r.found;

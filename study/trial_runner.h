@@ -8,8 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "errand/scenario.h"
 #include "recognition/feature_models.h"
 #include "sim/gl/gl_context.h"
+#include "sim/test_bench.h"
 #include "study/study_file.h"
 
 namespace cogrec::study {
@@ -37,6 +39,11 @@ class TrialRunner {
 
  private:
   const WorldGenerator& GeneratorFor(const WorldKey& key);
+  // A planning-only trial of `planner` on the settled world of `bench` (study/planning_trial.h),
+  // its results written into `line`.
+  void RunPlanningOnly(const errand::Scenario& scenario, const sim::TestBench& bench,
+                       const WorldKey& key, int planner, double light_scale,
+                       nlohmann::json* line) const;
   std::string Relative(std::string message) const;
 
   const StudyConfig& study_;

@@ -20,7 +20,7 @@ set(COGREC_SANITIZE_SUBSET
   sensor_stats_test
   scenario_test search_inputs_test pictures_test
   sensor_models_agree_test
-  trials_file_test study_report_test world_generator_test
+  trials_file_test study_report_test world_generator_test planning_trial_test
   command_options_test bad_input_test
   hw_without_ros_test)
 add_subdirectory(core)

@@ -229,6 +229,11 @@ TEST_F(BadInputTable, EveryRowIsOneLineNamingTheProblemAndANonZeroExit) {
                                    "worlds: {base: " + source + "/worlds/homemate_room.yaml}\n") +
            " --out " + Out("st5"),
        "st5.yaml.*repeats"},
+      {"study unknown mode",
+       "study " + File("st9.yaml", "targets: [yellow_cup]\nplanners: [proposed]\nmode: dry_run\n"
+                                   "worlds: {base: " + source + "/worlds/homemate_room.yaml}\n") +
+           " --out " + Out("st9"),
+       "st9.yaml: mode: 'dry_run' is not a mode \\(valid: full, planning_only\\)"},
       {"study occluder as target",
        "study " + File("st6.yaml", "targets: [cereal_box_a]\nplanners: [proposed]\n"
                                    "worlds: {base: " + source + "/worlds/homemate_room.yaml}\n") +

@@ -134,6 +134,58 @@ TEST(StudyCli, ThreeShardsMergedEqualTheUnshardedRunAndAWorldFileRerunsItsTrial)
   fs::remove_all(shards);
 }
 
+TEST(StudyCli, APlanningOnlyStudyReadsNoModelsRunsTheSameWorldsAndIsTheSameWithOneOrTwoJobs) {
+  const fs::path full = TempDir("full"), one = TempDir("plan1"), two = TempDir("plan2");
+  const std::map<int, std::string> full_trials = RunWhole(full);
+  ASSERT_EQ(full_trials.size(), 12u);
+  const std::string study = "study tests/study/data/tiny_planning_study.yaml --quiet";
+  // No object models exist at this path: a planning-only study recognises nothing.
+  const auto run_two = RunCogrec(study + " --jobs 2 --models /nonexistent/models.json --out " +
+                                 two.string());
+  ASSERT_EQ(run_two.status, 0) << run_two.stderr_text;
+  const auto run_one = RunCogrec(study + " --jobs 1 --out " + one.string());
+  ASSERT_EQ(run_one.status, 0) << run_one.stderr_text;
+  const std::map<int, std::string> trials = TrialsWithoutTimings(two);
+  ASSERT_EQ(trials.size(), 30u);  // 6 worlds x 5 planners
+  EXPECT_EQ(TrialsWithoutTimings(one), trials);
+
+  std::ifstream study_file(two / "study.json");
+  EXPECT_EQ(nlohmann::json::parse(study_file)["mode"], "planning_only");
+  std::map<int, nlohmann::json> ground_truth;  // world -> the full study's findable, best view
+  for (const auto& [index, line] : full_trials) {
+    const nlohmann::json trial = nlohmann::json::parse(line);
+    ground_truth[trial["world"].get<int>()] = {trial["findable"], trial["best_view"]};
+  }
+  int found = 0;
+  for (const auto& [index, line] : trials) {
+    const nlohmann::json trial = nlohmann::json::parse(line);
+    SCOPED_TRACE(line);
+    EXPECT_TRUE(trial["error"].is_null());
+    EXPECT_GE(trial["poses"].get<int>(), 1);
+    EXPECT_LE(trial["poses"].get<int>(), 3);
+    // The same worlds as the full study: the same ground truth, and the same world files.
+    const int world = trial["world"].get<int>();
+    EXPECT_EQ(nlohmann::json({trial["findable"], trial["best_view"]}), ground_truth.at(world));
+    if (trial["found"].get<bool>()) {
+      ++found;
+      EXPECT_LT(trial["error_m"].get<double>(), 1e-9);
+      EXPECT_FALSE(trial["wrong_object"].get<bool>());
+    }
+  }
+  EXPECT_GT(found, 0);
+  for (int world = 0; world < 6; ++world) {
+    char name[16];
+    std::snprintf(name, sizeof(name), "w%05d", world);
+    std::ifstream a(full / "worlds" / name / "world.yaml"), b(two / "worlds" / name / "world.yaml");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}),
+              std::string(std::istreambuf_iterator<char>(b), {}))
+        << name;
+  }
+  fs::remove_all(full);
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
 TEST(StudyCli, BadInputIsOneLineAndANonZeroExit) {
   const fs::path dir = TempDir("bad");
   fs::create_directories(dir);
