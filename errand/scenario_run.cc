@@ -193,16 +193,29 @@ std::optional<TargetInView> EvaluateLook(const LookRecord& look, const LabelName
                               look.step.target_object);
 }
 
+// A bench handed to the run must be the one it would start: built from the scenario's world (its
+// file, with the scenario's light scale applied) and the run's seed.
+void CheckSharedBench(const sim::TestBench& bench, const Scenario& scenario, unsigned seed) {
+  const sim::WorldConfig& have = bench.world();
+  const sim::WorldConfig& want = scenario.world;
+  bool same = bench.seed() == seed && have.file == want.file && have.ambient == want.ambient &&
+              have.lights.size() == want.lights.size();
+  for (std::size_t k = 0; same && k < want.lights.size(); ++k) {
+    same = have.lights[k].intensity == want.lights[k].intensity;
+  }
+  if (!same) {
+    throw InputError(scenario.file + ": the bench given to the run (RunOptions::bench) is not of "
+                     "this scenario's world file, light scale and seed " + std::to_string(seed));
+  }
+}
+
 // The robot a run drives: the test bench and its simulated robot, or the real one through the
 // scenario's hw block (no bench, so no ground truth).
 struct RunRobot {
   RunRobot(const Scenario& scenario, const RunOptions& options, unsigned seed) {
     if (scenario.backend == Scenario::Backend::kSim) {
       if (options.bench != nullptr) {
-        std::error_code error;
-        COGREC_CHECK(options.bench->seed() == seed &&
-                         fs::equivalent(options.bench->world().file, scenario.world.file, error),
-                     "RunOptions.bench: a bench of another world file or seed");
+        CheckSharedBench(*options.bench, scenario, seed);
         bench = options.bench;
         bench->RestartFrames();
       } else {

@@ -41,9 +41,10 @@ struct RunOptions {
   std::string models_path;  // object models from `cogrec train`
   // Models already read (a study reads them once per process); models_path is then not read.
   const recognition::ObjectModelSet* models = nullptr;
-  // A bench already settled from the scenario's world file with the run's seed (a study's, which
-  // the planners of a world share): the run restarts its frames at 0 and is then the run a bench
-  // of its own would give. Null: the run starts its own. Must outlive the run.
+  // A bench already built from the scenario's world (Scenario::world, light scale applied) with
+  // the run's seed (a study's, which the planners of a world share): the run restarts its frames
+  // at 0 and is then the run a bench of its own would give; a bench of another world file, light
+  // or seed is an InputError. Null: the run starts its own. Must outlive the run.
   sim::TestBench* bench = nullptr;
   // Report directory, written whole or not at all; empty writes none.
   std::string out_dir;

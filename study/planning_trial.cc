@@ -113,7 +113,8 @@ std::vector<search::Box3d> TrueBoxes(const sim::TestBench& bench, const std::str
     box.center_W << turn * mid.head<2>(), mid.z();
     box.size_m = hi - lo;
     box.yaw_rad = yaw;
-    if (*target_box < 0 && object.model == target) *target_box = static_cast<int>(boxes.size());
+    // The last of the model, as the ground truth takes it (findability, the run's evaluator).
+    if (object.model == target) *target_box = static_cast<int>(boxes.size());
     boxes.push_back(box);
   }
   return boxes;

@@ -54,7 +54,8 @@ PlanningTrialResult RunPlanningTrial(const PlanningTrialInputs& inputs);
 
 // The objects of a settled bench world as boxes: each model's mesh bounds carried by its resting
 // pose, the box turned by the pose's yaw and wrapped around the turned bounds (an object that
-// toppled gets the box of its corners). *target_box is the first object of model `target`, or -1.
+// toppled gets the box of its corners). *target_box is the last object of model `target` (the one
+// the ground truth takes), or -1.
 std::vector<search::Box3d> TrueBoxes(const sim::TestBench& bench, const std::string& target,
                                      int* target_box);
 

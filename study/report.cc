@@ -123,6 +123,7 @@ json SummaryJson(const StudyInfo& study, const TrialsFile& file, const StudySumm
   return {{"study", study.name},
           {"file", study.file},
           {"seed", study.seed},
+          {"mode", study.mode},
           {"max_poses", study.max_poses},
           {"planners", study.planners},
           {"conditions", study.conditions},
@@ -192,7 +193,13 @@ std::string Fig10Markdown(const StudyInfo& study, int present, const Fig10Table&
   md += "Study `" + study.name + "` (" + study.file + "): " + std::to_string(present) + " of " +
         std::to_string(study.trials) + " trials present. A cell is the maximum poses over the " +
         "trials of " + planner + " that found the target, then how many of its trials that ran " +
-        "found it.\n\n| target |";
+        "found it.\n\n";
+  if (study.mode == "planning_only") {
+    md += "**Planning only:** no look was rendered or recognised; each was synthesized from the "
+          "true boxes and the target recognised at the detection table's rate (docs/studies.md, "
+          "\"Planning only\"). These are the planners' figures, not the robot's.\n\n";
+  }
+  md += "| target |";
   std::string rule = "|---|";
   for (const std::string& condition : table.conditions) md += MarkdownCell(condition);
   for (std::size_t c = 0; c < table.conditions.size(); ++c) rule += "---:|";

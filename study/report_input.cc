@@ -213,6 +213,12 @@ StudyInfo ReadStudyInfo(const std::string& path) {
   study.name = keys.String("study");
   study.file = keys.String("file");
   study.seed = keys.Int64("seed");
+  if (root.contains("mode")) {
+    study.mode = keys.String("mode");
+    if (study.mode != "full" && study.mode != "planning_only") {
+      keys.Fail("mode", "must be full or planning_only, got \"" + study.mode + "\"");
+    }
+  }
   study.max_poses = keys.Int("max_poses", 1);
   study.planners = keys.Names("planners");
   study.conditions = keys.Names("conditions");

@@ -12,6 +12,9 @@ struct StudyInfo {
   std::string name;
   std::string file;  // the study file it came from
   std::int64_t seed = 0;
+  // "full", or "planning_only" (looks synthesized, the target recognised at the detection
+  // table's rate: docs/studies.md); study.json names it only when not full.
+  std::string mode = "full";
   int max_poses = 0;  // the pose budget of every trial
   std::vector<std::string> planners;
   std::vector<std::string> conditions;

@@ -145,24 +145,29 @@ nlohmann::json StudyJson(const StudyConfig& study, int shard_index, int shard_co
   for (const Condition& c : study.conditions) conditions.push_back(c.name);
   char hash[32];
   std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(study.file_hash));
-  return {{"study", study.name},
-          {"file", std::filesystem::absolute(study.file).lexically_normal().string()},
-          {"file_hash", hash},
-          {"seed", study.seed},
-          {"mode", ToString(study.mode)},
-          {"max_poses", study.max_poses},
-          {"confirmation_threshold", study.confirmation_threshold},
-          {"planners", study.planners},
-          {"conditions", conditions},
-          {"targets", study.targets},
-          {"trials_per_cell", study.trials},
-          {"worlds", study.worlds()},
-          {"trials", study.trial_count()},
-          {"findable", {{"min_visible_fraction", study.findable.min_visible_fraction},
-                        {"min_visible_px", study.findable.min_visible_px},
-                        {"max_poses_tried", study.findable.max_poses_tried}}},
-          {"wrong_object_m", study.wrong_object_m},
-          {"shard", std::to_string(shard_index) + "/" + std::to_string(shard_count)}};
+  nlohmann::json json = {
+      {"study", study.name},
+      {"file", std::filesystem::absolute(study.file).lexically_normal().string()},
+      {"file_hash", hash},
+      {"seed", study.seed},
+      {"max_poses", study.max_poses},
+      {"confirmation_threshold", study.confirmation_threshold},
+      {"planners", study.planners},
+      {"conditions", conditions},
+      {"targets", study.targets},
+      {"trials_per_cell", study.trials},
+      {"worlds", study.worlds()},
+      {"trials", study.trial_count()},
+      {"findable", {{"min_visible_fraction", study.findable.min_visible_fraction},
+                    {"min_visible_px", study.findable.min_visible_px},
+                    {"max_poses_tried", study.findable.max_poses_tried}}},
+      {"wrong_object_m", study.wrong_object_m},
+      {"shard", std::to_string(shard_index) + "/" + std::to_string(shard_count)},
+  };
+  // Written only when not full, so that study directories from before modes existed still resume
+  // and merge with a run of today.
+  if (study.mode != StudyMode::kFull) json["mode"] = ToString(study.mode);
+  return json;
 }
 
 }  // namespace cogrec::study

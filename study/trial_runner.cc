@@ -176,20 +176,22 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
     }
   };
 
-  // The world, settled by the bench; the ground truth from the same file the trials read.
+  // The world, settled by the bench; the ground truth from the files the trials read.
   const auto world_start = Clock::now();
   Findability findability;
   std::string rejected;
   bool settled = false;
-  // The settled world of the findability renders, which every trial of the world then runs on.
+  // The scenario every planner runs, read from the file a rerun reads, and its settled world:
+  // the bench of the findability renders, which every trial of the world then runs on.
+  std::optional<errand::Scenario> scenario;
   std::unique_ptr<sim::TestBench> bench;
   double light_scale = 1.0;
   try {
     fs::create_directories(dir);
+    WriteScenario(study_, key, dir);
     const WorldGenerator& generator = GeneratorFor(key);
     for (int attempt = 0; attempt < kWorldAttempts && !settled; ++attempt) {
       const GeneratedWorld drawn = generator.Make(key.seed, attempt);
-      const std::string path = (fs::path(dir) / "world.yaml").string();
       char comment[256];
       std::snprintf(comment, sizeof(comment),
                     "World %d of study '%s', drawn from seed %u (draw %d): target %s on %s, %d "
@@ -197,11 +199,16 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
                     world, study_.name.c_str(), key.seed, attempt + 1, target.c_str(),
                     drawn.target_table.c_str(), drawn.clutter, drawn.occluders,
                     drawn.light_scale);
-      sim::WriteWorldFile(drawn.world, path, comment);
+      sim::WriteWorldFile(drawn.world, (fs::path(dir) / "world.yaml").string(), comment);
       try {
+        scenario = errand::LoadScenario((fs::path(dir) / "scenario.yaml").string());
+        // The bench a run of the scenario would start (errand::RunOptions::bench); the last
+        // draw's is gone first, so that two GL contexts never overlap.
+        bench.reset();
         sim::TestBenchOptions options;
         options.context = context_;
-        bench = std::make_unique<sim::TestBench>(sim::LoadWorldConfig(path), options);
+        options.seed = scenario->seed;
+        bench = std::make_unique<sim::TestBench>(scenario->world, options);
         findability = EvaluateFindability(bench.get(), target, drawn.target_table,
                                           study_.findable);
         light_scale = drawn.light_scale;
@@ -215,28 +222,18 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
                rejected);
       return;
     }
-    WriteScenario(study_, key, dir);
   } catch (const std::exception& e) {
     fail_all(e.what());
     return;
   }
 
   const double world_time_s = SecondsSince(world_start);
-  // One scenario for every planner, read from the file a rerun reads.
-  std::optional<errand::Scenario> scenario;
-  std::string scenario_error;
-  try {
-    scenario = errand::LoadScenario((fs::path(dir) / "scenario.yaml").string());
-  } catch (const std::exception& e) {
-    scenario_error = e.what();
-  }
   for (int p : planners) {
     nlohmann::json line = TrialHead(study_, key, p);
     line["findable"] = findability.findable;
     line["best_view"] = ViewJson(findability.best);
     const auto start = Clock::now();
     try {
-      if (!scenario) throw InputError(scenario_error);
       if (study_.mode == StudyMode::kPlanningOnly) {
         RunPlanningOnly(*scenario, *bench, key, p, light_scale, &line);
         line["wall_time_s"] = SecondsSince(start);

@@ -151,6 +151,17 @@ TEST(StudyCli, APlanningOnlyStudyReadsNoModelsRunsTheSameWorldsAndIsTheSameWithO
 
   std::ifstream study_file(two / "study.json");
   EXPECT_EQ(nlohmann::json::parse(study_file)["mode"], "planning_only");
+  // A full study's study.json names no mode, as before modes existed (old directories resume).
+  std::ifstream full_study_file(full / "study.json");
+  EXPECT_FALSE(nlohmann::json::parse(full_study_file).contains("mode"));
+  // The report says what the figures are.
+  const auto report = RunCogrec("study report " + two.string() + " --no-plots");
+  ASSERT_EQ(report.status, 0) << report.stderr_text;
+  std::ifstream summary_file(two / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(summary_file)["mode"], "planning_only");
+  std::ifstream fig10_file(two / "fig10.md");
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(fig10_file), {}).find("Planning only"),
+            std::string::npos);
   std::map<int, nlohmann::json> ground_truth;  // world -> the full study's findable, best view
   for (const auto& [index, line] : full_trials) {
     const nlohmann::json trial = nlohmann::json::parse(line);
