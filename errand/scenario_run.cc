@@ -351,6 +351,11 @@ search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntr
   return camera;
 }
 
+search::CameraModel CameraModelOf(const sim::TestBench& bench) {
+  return CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
+                       bench.kinect().params().MinRangeM(), bench.kinect().params().MaxRangeM());
+}
+
 search::CameraModel CameraModelOf(const sim::RobotModel& robot, const RobotBackend& backend) {
   const CameraCalibration calibration = backend.camera_calibration();
   search::CameraModel camera =

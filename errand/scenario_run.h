@@ -30,6 +30,9 @@ search::TargetPrior TargetPriorOf(const sim::WorldConfig& world, const sim::Cata
                                   const std::string& target);
 search::CameraModel CameraModelOf(const sim::RobotModel& robot, const CameraIntrinsics& rgb,
                                   double min_range_m, double max_range_m);
+// The camera model of the bench's robot and Kinect, for ground truth beside a run (the head's
+// URDF limits, the Kinect's intrinsics and range).
+search::CameraModel CameraModelOf(const sim::TestBench& bench);
 // The camera model of a running robot: the head's kinematics from the URDF, its joint limits and
 // the camera's calibration as the backend reports them.
 search::CameraModel CameraModelOf(const sim::RobotModel& robot, const RobotBackend& backend);

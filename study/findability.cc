@@ -37,9 +37,7 @@ std::vector<search::ActionSpace::Cell> StandingCells(const sim::TestBench& bench
   for (std::size_t k = 0; k < world.tables.size(); ++k) {
     if (world.tables[k].name == target_table) prior.contexts.push_back({static_cast<int>(k), 1.0});
   }
-  const search::CameraModel camera = errand::CameraModelOf(
-      bench.robot(), bench.kinect().rgb_intrinsics(), bench.kinect().params().MinRangeM(),
-      bench.kinect().params().MaxRangeM());
+  const search::CameraModel camera = errand::CameraModelOf(bench);
   const BasePose2d start{world.robot.start_x_m, world.robot.start_y_m, world.robot.start_yaw_rad};
   search::SearchParams params;
   const search::ObjectSearch search(search_world, prior, camera,

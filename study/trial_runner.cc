@@ -12,8 +12,8 @@
 #include "errand/scenario_run.h"
 #include "search/detection_model.h"
 #include "sim/test_bench.h"
-#include "study/planning_trial.h"
 #include "sim/world_writer.h"
+#include "study/planning_trial.h"
 
 namespace cogrec::study {
 namespace {
@@ -129,20 +129,17 @@ std::string TrialRunner::Relative(std::string message) const {
   return message;
 }
 
-void TrialRunner::RunPlanningOnly(const errand::Scenario& scenario, const sim::TestBench& bench,
-                                  const WorldKey& key, int planner, double light_scale,
-                                  nlohmann::json* line) const {
+PlanningTrialInputs TrialRunner::PlanningInputs(const errand::Scenario& scenario,
+                                                const sim::TestBench& bench, const WorldKey& key,
+                                                double light_scale) const {
   const sim::WorldConfig& world = bench.world();
   PlanningTrialInputs in;
   in.world = errand::SearchWorldOf(world);
   in.target = errand::TargetPriorOf(world, sim::LoadCatalogue(world.catalogue_path),
                                     scenario.target);
-  in.camera = errand::CameraModelOf(bench.robot(), bench.kinect().rgb_intrinsics(),
-                                    bench.kinect().params().MinRangeM(),
-                                    bench.kinect().params().MaxRangeM());
+  in.camera = errand::CameraModelOf(bench);
   in.detection = search::LoadDetectionModel(scenario.detection_model_path);
   in.search = scenario.search;
-  in.search.planner = study_.planners[planner];
   in.search.random.seed = scenario.seed;
   in.start = {world.robot.start_x_m, world.robot.start_y_m, world.robot.start_yaw_rad};
   in.boxes = TrueBoxes(bench, scenario.target, &in.target_box);
@@ -150,6 +147,12 @@ void TrialRunner::RunPlanningOnly(const errand::Scenario& scenario, const sim::T
   // room.
   in.light = light_scale;
   in.seed = key.seed;
+  return in;
+}
+
+void TrialRunner::RunPlanningOnly(PlanningTrialInputs in, int planner,
+                                  nlohmann::json* line) const {
+  in.search.planner = study_.planners[planner];
   const PlanningTrialResult r = RunPlanningTrial(in);
   (*line)["found"] = r.found;
   (*line)["poses"] = r.poses;
@@ -228,6 +231,8 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
   }
 
   const double world_time_s = SecondsSince(world_start);
+  // What a planning-only trial knows of the world, read once for all its planners.
+  std::optional<PlanningTrialInputs> planning;
   for (int p : planners) {
     nlohmann::json line = TrialHead(study_, key, p);
     line["findable"] = findability.findable;
@@ -235,36 +240,11 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
     const auto start = Clock::now();
     try {
       if (study_.mode == StudyMode::kPlanningOnly) {
-        RunPlanningOnly(*scenario, *bench, key, p, light_scale, &line);
-        line["wall_time_s"] = SecondsSince(start);
-        line["world_time_s"] = world_time_s;
-        emit(line);
-        continue;
+        if (!planning) planning = PlanningInputs(*scenario, *bench, key, light_scale);
+        RunPlanningOnly(*planning, p, &line);
+      } else {
+        RunFull(*scenario, bench.get(), p, &line);
       }
-      errand::RunOptions options;
-      options.planner = study_.planners[p];
-      options.context = context_;
-      options.models = models_;
-      // The bench of the ground truth: the world is settled once for all its planners.
-      options.bench = bench.get();
-      const errand::RunOutcome outcome = errand::RunScenario(*scenario, options);
-      const errand::ErrandResult& r = outcome.result;
-      line["found"] = r.found;
-      line["wrong_object"] =
-          r.found && (!outcome.error_m || *outcome.error_m > study_.wrong_object_m);
-      line["poses"] = r.steps.size();
-      line["path_length_m"] = r.path_length_m;
-      line["status"] = search::ToString(r.status);
-      if (outcome.error_m) line["error_m"] = *outcome.error_m;
-      double capture_ms = 0.0, recognition_ms = 0.0, planning_ms = 0.0;
-      for (const errand::ErrandStep& step : r.steps) {
-        capture_ms += step.capture_ms;
-        recognition_ms += step.recognition_ms;
-        planning_ms += step.planning_ms;
-      }
-      line["capture_s"] = capture_ms / 1000.0;
-      line["recognition_s"] = recognition_ms / 1000.0;
-      line["planning_s"] = planning_ms / 1000.0;
     } catch (const std::exception& e) {
       line["error"] = Relative(e.what());
     }
@@ -272,6 +252,34 @@ void TrialRunner::RunWorld(int world, const std::vector<int>& planners, const Em
     line["world_time_s"] = world_time_s;
     emit(line);
   }
+}
+
+void TrialRunner::RunFull(const errand::Scenario& scenario, sim::TestBench* bench, int planner,
+                          nlohmann::json* out) const {
+  nlohmann::json& line = *out;
+  errand::RunOptions options;
+  options.planner = study_.planners[planner];
+  options.context = context_;
+  options.models = models_;
+  // The bench of the ground truth: the world is settled once for all its planners.
+  options.bench = bench;
+  const errand::RunOutcome outcome = errand::RunScenario(scenario, options);
+  const errand::ErrandResult& r = outcome.result;
+  line["found"] = r.found;
+  line["wrong_object"] = r.found && (!outcome.error_m || *outcome.error_m > study_.wrong_object_m);
+  line["poses"] = r.steps.size();
+  line["path_length_m"] = r.path_length_m;
+  line["status"] = search::ToString(r.status);
+  if (outcome.error_m) line["error_m"] = *outcome.error_m;
+  double capture_ms = 0.0, recognition_ms = 0.0, planning_ms = 0.0;
+  for (const errand::ErrandStep& step : r.steps) {
+    capture_ms += step.capture_ms;
+    recognition_ms += step.recognition_ms;
+    planning_ms += step.planning_ms;
+  }
+  line["capture_s"] = capture_ms / 1000.0;
+  line["recognition_s"] = recognition_ms / 1000.0;
+  line["planning_s"] = planning_ms / 1000.0;
 }
 
 }  // namespace cogrec::study

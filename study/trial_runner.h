@@ -12,6 +12,7 @@
 #include "recognition/feature_models.h"
 #include "sim/gl/gl_context.h"
 #include "sim/test_bench.h"
+#include "study/planning_trial.h"
 #include "study/study_file.h"
 
 namespace cogrec::study {
@@ -39,11 +40,15 @@ class TrialRunner {
 
  private:
   const WorldGenerator& GeneratorFor(const WorldKey& key);
-  // A planning-only trial of `planner` on the settled world of `bench` (study/planning_trial.h),
-  // its results written into `line`.
-  void RunPlanningOnly(const errand::Scenario& scenario, const sim::TestBench& bench,
-                       const WorldKey& key, int planner, double light_scale,
-                       nlohmann::json* line) const;
+  // What a planning-only trial knows of the settled world of `bench` (study/planning_trial.h),
+  // every planner's the same.
+  PlanningTrialInputs PlanningInputs(const errand::Scenario& scenario, const sim::TestBench& bench,
+                                     const WorldKey& key, double light_scale) const;
+  // One trial of `planner`, its results written into `line`: planning only on the world's
+  // inputs, or the full errand on the world's bench.
+  void RunPlanningOnly(PlanningTrialInputs inputs, int planner, nlohmann::json* line) const;
+  void RunFull(const errand::Scenario& scenario, sim::TestBench* bench, int planner,
+               nlohmann::json* line) const;
   std::string Relative(std::string message) const;
 
   const StudyConfig& study_;
