@@ -118,6 +118,15 @@ void PrintTable(const std::vector<NamedSet>& sets) {
     PrintRow(label, column([&](const auto& st) { return st.shadows[k].mean_predicted_px; }),
              "%.2f");
   }
+  using Border = sensor_stats::BorderStats;
+  const std::vector<std::pair<std::string, double Border::*>> sides = {
+      {"border without depth, left [px]", &Border::left_px},
+      {"border without depth, right [px]", &Border::right_px},
+      {"border without depth, top [px]", &Border::top_px},
+      {"border without depth, bottom [px]", &Border::bottom_px}};
+  for (const auto& [label, side] : sides) {
+    PrintRow(label, column([&](const auto& st) { return st.border.*side; }), "%.0f");
+  }
 }
 
 nlohmann::json Finite(double value) {
@@ -152,6 +161,11 @@ nlohmann::json StatsJson(const NamedSet& set) {
                             {"mean_predicted_px", Finite(s.mean_predicted_px)},
                             {"mean_measured_px", Finite(s.mean_measured_px)}});
   }
+  const sensor_stats::BorderStats& border = set.stats.border;
+  j["border"] = {{"left_px", Finite(border.left_px)},     {"right_px", Finite(border.right_px)},
+                 {"top_px", Finite(border.top_px)},       {"bottom_px", Finite(border.bottom_px)},
+                 {"left_per_image", border.left},         {"right_per_image", border.right},
+                 {"top_per_image", border.top},           {"bottom_per_image", border.bottom}};
   return j;
 }
 
@@ -221,7 +235,7 @@ Action AddSensorStatsCommand(CLI::App* command) {
       "Prints per set, side by side: the depth step (quantisation), the local-plane residual and "
       "its neighbour correlation and correlation length per 0.25 m range bin, holes on surfaces, "
       "flying pixels per 100 edge pixels, and the projector shadow's width against the width "
-      "predicted from the 7.5 cm baseline; then each set's difference from the first in per cent. "
+      "predicted from the 7.5 cm baseline, and the band without depth along each side of the image; then each set's difference from the first in per cent. "
       "See docs/kinect_model.md for each definition.");
   return CheckedAction(options, [flags] { return RunSensorStats(*flags); });
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -44,6 +45,9 @@ bool SensorStatsParams::IsValid(std::string* error) const {
   if (max_shadow_px < 1) return fail("max_shadow_px: must be at least 1 pixel");
   if (shadow_bins_px.size() < 2 || !std::is_sorted(shadow_bins_px.begin(), shadow_bins_px.end())) {
     return fail("shadow_bins_px: must be at least 2 increasing edges");
+  }
+  if (!(border_valid_fraction > 0.0 && border_valid_fraction < 1.0)) {
+    return fail("border_valid_fraction: must be in (0, 1)");
   }
   return true;
 }
@@ -94,6 +98,28 @@ void SensorStatsAccumulator::Add(const DepthImage& image) {
   AddHoles(image);
   AddShadows(image);
   AddEdges(image);
+  AddBorder(image);
+}
+
+// Each side's band: lines from the edge inwards while fewer than border_valid_fraction of their
+// pixels are valid.
+void SensorStatsAccumulator::AddBorder(const DepthImage& image) {
+  const int W = image.intrinsics.width, H = image.intrinsics.height;
+  const std::vector<float>& z = image.depth_m;
+  auto band = [&](int lines, int length, const std::function<bool(int, int)>& valid) {
+    int width = 0;
+    for (; width < lines; ++width) {
+      int count = 0;
+      for (int k = 0; k < length; ++k) count += valid(width, k);
+      if (count >= params_.border_valid_fraction * length) break;
+    }
+    return width;
+  };
+  auto at = [&](int u, int v) { return Valid(z[static_cast<std::size_t>(v) * W + u]); };
+  border_.left.push_back(band(W, H, [&](int line, int k) { return at(line, k); }));
+  border_.right.push_back(band(W, H, [&](int line, int k) { return at(W - 1 - line, k); }));
+  border_.top.push_back(band(H, W, [&](int line, int k) { return at(k, line); }));
+  border_.bottom.push_back(band(H, W, [&](int line, int k) { return at(k, H - 1 - line); }));
 }
 
 // Inverse depth is exactly linear in (u, v) on a plane: w = a + b du + c dv, fitted by least
@@ -374,6 +400,14 @@ SensorStats SensorStatsAccumulator::Finish() const {
     bin.mean_measured_px = data.edges > 0 ? data.measured_sum_px / data.edges : kNaN;
     stats.shadows.push_back(bin);
   }
+  stats.border = border_;
+  auto median = [](const std::vector<int>& widths) {
+    return Median(std::vector<double>(widths.begin(), widths.end()));
+  };
+  stats.border.left_px = median(border_.left);
+  stats.border.right_px = median(border_.right);
+  stats.border.top_px = median(border_.top);
+  stats.border.bottom_px = median(border_.bottom);
   return stats;
 }
 

@@ -44,6 +44,9 @@ struct SensorStatsParams {
   int max_shadow_px = 60;
   // Bin edges of the predicted shadow width [px].
   std::vector<double> shadow_bins_px = {0.0, 2.0, 4.0, 6.0, 10.0, 20.0, 40.0};
+  // The band without depth along an image side: the outermost columns (rows) in which fewer than
+  // this fraction of the pixels hold a reading.
+  double border_valid_fraction = 0.01;
 
   // False with a message naming the field when a value is out of range.
   bool IsValid(std::string* error) const;
@@ -85,10 +88,18 @@ struct ShadowBinStats {
   double mean_measured_px = 0;   // invalid pixels between the two sides, mean; NaN without edges
 };
 
+// The band along each side of the image without depth (a registered image's unmapped margin), in
+// columns (left, right) and rows (top, bottom): the median over the set's images, and each image's.
+struct BorderStats {
+  double left_px = 0.0, right_px = 0.0, top_px = 0.0, bottom_px = 0.0;  // NaN without images
+  std::vector<int> left, right, top, bottom;                            // per image
+};
+
 struct SensorStats {
   int images = 0;
   std::vector<RangeBinStats> bins;
   std::vector<ShadowBinStats> shadows;
+  BorderStats border;
 };
 
 // Gathers the statistics over a set of images: Add each, then Finish.
@@ -125,11 +136,13 @@ class SensorStatsAccumulator {
   void AddHoles(const DepthImage& image);
   void AddShadows(const DepthImage& image);
   void AddEdges(const DepthImage& image);
+  void AddBorder(const DepthImage& image);
 
   SensorStatsParams params_;
   int images_ = 0;
   std::vector<BinData> bins_;
   std::vector<ShadowData> shadows_;
+  BorderStats border_;
 };
 
 }  // namespace cogrec::sensor_stats

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -37,12 +38,17 @@ constexpr double kTolerance = 0.20;
 // Kinect against the real one").
 const std::set<std::string> kKnownGaps = {"plane residual",  "neighbour correlation",
                                           "correlation length", "holes on surfaces",
-                                          "shadow width",    "flying pixels"};
+                                          "shadow width",    "flying pixels",
+                                          "registration border"};
 
 struct Comparison {
   std::string where;
   double real = 0.0, sim = 0.0;
-  double RelativeDifference() const { return (sim - real) / std::abs(real); }
+  // Where the real value is 0 (no border on that side), any other value is infinitely off.
+  double RelativeDifference() const {
+    if (real == 0.0) return sim == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+    return (sim - real) / std::abs(real);
+  }
 };
 
 class SensorFidelity : public ::testing::Test {
@@ -117,6 +123,11 @@ std::vector<std::pair<std::string, std::vector<Comparison>>> AllStatistics(
       sim_flying += s.flying_pixels, sim_edges += s.edge_pixels;
     }
   }
+  // The band without depth along the left, right and bottom sides. Not the top: above the table
+  // the mOSD captures hold no reading beyond the room's far side (65 to 155 rows, by scene).
+  const std::vector<Comparison> border = {{"left", real.border.left_px, sim.border.left_px},
+                                          {"right", real.border.right_px, sim.border.right_px},
+                                          {"bottom", real.border.bottom_px, sim.border.bottom_px}};
   std::vector<Comparison> holes, flying, shadows;
   if (real_surface > 0) {
     holes.push_back(
@@ -143,7 +154,8 @@ std::vector<std::pair<std::string, std::vector<Comparison>>> AllStatistics(
        per_bin(many_flat_windows, [](const RangeBinStats& b) { return b.correlation_length_px; })},
       {"holes on surfaces", holes},
       {"shadow width", shadows},
-      {"flying pixels", flying}};
+      {"flying pixels", flying},
+      {"registration border", border}};
 }
 
 // The worst relative difference of a statistic, where it is, and every comparison as text.

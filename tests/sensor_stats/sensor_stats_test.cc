@@ -128,6 +128,31 @@ TEST(SensorStats, FlyingPixelsArePerEdgePixel) {
   EXPECT_NEAR(bin.FlyingPer100EdgePx(), 100.0 / 596, 1e-9);
 }
 
+TEST(SensorStats, BorderIsTheBandOfNearlyEmptyLinesOnEachSide) {
+  // 64 empty columns on the right, 3 empty rows at the top; one stray reading in a band column
+  // (under 1 % of its 480 pixels) leaves the band whole. The set's figure is the median of its
+  // images'.
+  DepthImage banded = Flat(1.0);
+  for (int v = 0; v < kH; ++v) {
+    for (int u = 0; u < kW; ++u) {
+      if (u >= kW - 64 || v < 3) banded.depth_m[v * kW + u] = NAN;
+    }
+  }
+  banded.depth_m[200 * kW + (kW - 10)] = 1.0f;
+  SensorStatsAccumulator accumulator;
+  accumulator.Add(banded);
+  SensorStats one = accumulator.Finish();
+  EXPECT_EQ(one.border.right_px, 64);
+  EXPECT_EQ(one.border.top_px, 3);
+  EXPECT_EQ(one.border.left_px, 0);
+  EXPECT_EQ(one.border.bottom_px, 0);
+  accumulator.Add(banded);
+  accumulator.Add(Flat(1.0));
+  const SensorStats three = accumulator.Finish();
+  EXPECT_EQ(three.border.right, (std::vector<int>{64, 64, 0}));
+  EXPECT_EQ(three.border.right_px, 64);  // the median of three
+}
+
 TEST(SensorStats, ImageOfTheWrongSizeIsAnInputError) {
   DepthImage image = Flat(1.0);
   image.depth_m.resize(100);
