@@ -320,27 +320,51 @@ void KinectModel::ApplyProjectorShadow(const RenderImages& depth_view,
   const float* lit_z = projector_view.depth_m.data();
   std::uint16_t* raw_out = raw_disparity->data();
   float* depth_out = depth_m->data();
+  const int fill_px = params_.shadow_fill_px;
   ParallelRows(H, max_threads, [&](int, int row_begin, int row_end) {
-    for (std::size_t i = static_cast<std::size_t>(row_begin) * W;
-         i < static_cast<std::size_t>(row_end) * W; ++i) {
-      if (raw_out[i] == RgbdFrame::kNoDisparity) continue;
-      // The surface point the pixel reads (its lateral jitter applied) must be the nearest
-      // surface along the projector's ray. The projector is displaced along x only, so the
-      // point lands on the same row, f b / z px to the left; test the two pixels around it.
-      const std::uint32_t j = source[i];
-      const int su = static_cast<int>(j % W), sv = static_cast<int>(j / W);
-      const float z = ideal_z[j];
-      const float up = su - fb_f * (1.0f / z);
-      const int iu = FloorToInt(up);
-      bool shadowed = iu < 0 || iu + 1 >= W;
-      if (!shadowed) {
-        const float* lit = lit_z + static_cast<std::size_t>(sv) * W + iu;
-        const bool open_sky = lit[0] <= 0.0f || lit[1] <= 0.0f;
-        shadowed = !open_sky && z > std::max(lit[0], lit[1]) + 0.005f + 0.01f * z;
+    std::vector<std::uint8_t> shadowed_in_row(W);
+    for (int v = row_begin; v < row_end; ++v) {
+      const std::size_t row = static_cast<std::size_t>(v) * W;
+      for (int u = 0; u < W; ++u) {
+        const std::size_t i = row + u;
+        shadowed_in_row[u] = 0;
+        if (raw_out[i] == RgbdFrame::kNoDisparity) continue;
+        // The surface point the pixel reads (its lateral jitter applied) must be the nearest
+        // surface along the projector's ray. The projector is displaced along x only, so the
+        // point lands on the same row, f b / z px to the left; test the two pixels around it.
+        const std::uint32_t j = source[i];
+        const int su = static_cast<int>(j % W), sv = static_cast<int>(j / W);
+        const float z = ideal_z[j];
+        const float up = su - fb_f * (1.0f / z);
+        const int iu = FloorToInt(up);
+        bool shadowed = iu < 0 || iu + 1 >= W;
+        if (!shadowed) {
+          const float* lit = lit_z + static_cast<std::size_t>(sv) * W + iu;
+          const bool open_sky = lit[0] <= 0.0f || lit[1] <= 0.0f;
+          shadowed = !open_sky && z > std::max(lit[0], lit[1]) + 0.005f + 0.01f * z;
+        }
+        if (shadowed) {
+          raw_out[i] = RgbdFrame::kNoDisparity;
+          depth_out[i] = kNaN;
+          shadowed_in_row[u] = 1;
+        }
       }
-      if (shadowed) {
-        raw_out[i] = RgbdFrame::kNoDisparity;
-        depth_out[i] = kNaN;
+      // Shadow fill: the block match of a pixel in a shadow's far (left) half sees more of the
+      // lit background in its window than of the foreground beyond the shadow, so the
+      // background's reading runs on into the shadow, up to its middle and at most fill_px.
+      for (int u = 1; u < W && fill_px > 0; ++u) {
+        if (!shadowed_in_row[u] || shadowed_in_row[u - 1] ||
+            raw_out[row + u - 1] == RgbdFrame::kNoDisparity) {
+          continue;
+        }
+        int end = u;
+        while (end < W && shadowed_in_row[end]) ++end;
+        const int fill = std::min(fill_px, (end - u) / 2);
+        for (int k = u; k < u + fill; ++k) {
+          raw_out[row + k] = raw_out[row + u - 1];
+          depth_out[row + k] = depth_out[row + u - 1];
+        }
+        u = end;
       }
     }
   });

@@ -73,6 +73,8 @@ bool KinectParams::IsValid(std::string* error) const {
       NonNegative("lateral_noise_a_px", lateral_noise_a_px),
       NonNegative("lateral_noise_b_px", lateral_noise_b_px),
       InRange("max_incidence_deg", max_incidence_deg, 0.0, 90.0),
+      {"shadow_fill_px", double(shadow_fill_px), [](double v) { return v >= 0.0 && v <= 16.0; },
+       "must be 0 to 16 pixels"},
       InRange("rgb_target_level", rgb_target_level, 0.0, 1.0),
       {"rgb_max_gain", rgb_max_gain, [](double v) { return v >= 1.0; }, "must be at least 1"},
       NonNegative("rgb_shot_noise", rgb_shot_noise),
@@ -117,6 +119,7 @@ void ReadKinectParams(const YamlReader& reader, KinectParams* params) {
   p.lateral_noise_a_px = reader.Number("lateral_noise_a_px", p.lateral_noise_a_px);
   p.lateral_noise_b_px = reader.Number("lateral_noise_b_px", p.lateral_noise_b_px);
   p.max_incidence_deg = reader.Number("max_incidence_deg", p.max_incidence_deg);
+  p.shadow_fill_px = reader.Integer("shadow_fill_px", p.shadow_fill_px);
 
   p.rgb_target_level = reader.Number("rgb_target_level", p.rgb_target_level);
   p.rgb_max_gain = reader.Number("rgb_max_gain", p.rgb_max_gain);

@@ -49,6 +49,9 @@ struct KinectParams {
   double lateral_noise_b_px = 0.035;
   // Angles beyond this from the surface normal give no reading [deg].
   double max_incidence_deg = 84.0;
+  // Projector shadow fill (issue 16), off at 0: the surface on a shadow's far (left) side keeps
+  // its reading this many pixels into the shadow, as the device's block matching carries it [px].
+  int shadow_fill_px = 0;
   // RGB sensor: auto-exposure aims at this mean level (0..1) up to max_gain; shot noise grows with
   // signal, read noise with gain.
   double rgb_target_level = 0.45;

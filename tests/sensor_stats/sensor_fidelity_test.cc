@@ -209,23 +209,27 @@ TEST_F(SensorFidelity, KnownGapsOfIssue16) {
   if (!open.empty()) GTEST_SKIP() << "expected failures, the sim's known gaps:\n" << open;
 }
 
-// The correlated disparity noise fitted to mOSD (docs/kinect_model.md), default-off for now: with
-// it and the lateral jitter off, the noise statistics come within 20 % of the real ones.
-TEST_F(SensorFidelity, FittedDisparityNoiseMatchesTheRealNoise) {
+// The correlated disparity noise and the shadow fill fitted to mOSD (docs/kinect_model.md),
+// default-off for now: with them and the lateral jitter off, the noise statistics come within
+// 20 % of the real ones. The shadow widths are printed, not held: fitted on the learn captures
+// they come within 15 % there and 21 % on the test captures, but 27 % short of all 53 pooled in
+// the 2-4 px bin (docs/kinect_model.md, "Shadow fill").
+TEST_F(SensorFidelity, FittedNoiseAndShadowFillMatchTheRealNoise) {
   sim::WorldConfig world = World();
   world.kinect.disparity_noise_px = 0.05;
   world.kinect.disparity_noise_correlation_px = 1.2;
   world.kinect.lateral_noise_a_px = 0.0;
   world.kinect.lateral_noise_b_px = 0.0;
+  world.kinect.shadow_fill_px = 3;
   const SensorStats fitted = MeasureRendered(world);
-  const std::set<std::string> noise = {"depth step", "plane residual", "neighbour correlation",
-                                       "correlation length"};
+  const std::set<std::string> fitted_statistics = {"depth step", "plane residual",
+                                                   "neighbour correlation", "correlation length"};
   for (const auto& [statistic, comparisons] : AllStatistics(real_, fitted)) {
     std::string where, table;
     const double worst = Worst(comparisons, &where, &table);
     std::printf("%s, real against the fitted sim (worst %.0f %%):\n%s", statistic.c_str(),
                 100.0 * worst, table.c_str());
-    if (noise.count(statistic) == 0) continue;
+    if (fitted_statistics.count(statistic) == 0) continue;
     ASSERT_FALSE(comparisons.empty()) << statistic << ": no bin has enough data in both sets";
     for (const Comparison& c : comparisons) {
       EXPECT_LE(std::abs(c.RelativeDifference()), kTolerance)
