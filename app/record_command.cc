@@ -46,6 +46,7 @@ hw::KinectRegistration RegistrationOf(const sim::KinectParams& kinect, const Rgb
   // An ideal bench cuts no range: every representable level is a reading.
   r.min_range_m = kinect.ideal ? 1e-3 : kinect.MinRangeM();
   r.max_range_m = kinect.ideal ? 1e3 : kinect.MaxRangeM();
+  r.fill_gaps = kinect.registration_gap_fill;
   return r;
 }
 

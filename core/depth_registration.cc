@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cogrec {
 
@@ -36,6 +37,29 @@ void ReprojectDepthRows(const std::vector<float>& depth_m, const CameraIntrinsic
       nearest = std::min(nearest, zc);
     }
   }
+}
+
+void FillRegistrationGaps(int width, int height, std::vector<float>* depth_m) {
+  const std::vector<float>& before = *depth_m;
+  std::vector<std::pair<std::size_t, float>> fills;
+  auto valid = [](float z) { return z > 0.0f; };  // false for NaN too
+  // The nearer of a and b when both are readings within the tolerance of each other, else 0.
+  auto bridge = [&](float a, float b) {
+    if (!valid(a) || !valid(b)) return 0.0f;
+    const float nearer = std::min(a, b);
+    return std::abs(a - b) <= kRegistrationGapTolerance * nearer ? nearer : 0.0f;
+  };
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      if (valid(before[i])) continue;
+      float z = 0.0f;
+      if (u > 0 && u + 1 < width) z = bridge(before[i - 1], before[i + 1]);
+      if (!(z > 0.0f) && v > 0 && v + 1 < height) z = bridge(before[i - width], before[i + width]);
+      if (z > 0.0f) fills.emplace_back(i, z);
+    }
+  }
+  for (const auto& [i, z] : fills) (*depth_m)[i] = z;
 }
 
 }  // namespace cogrec

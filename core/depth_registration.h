@@ -16,4 +16,15 @@ void ReprojectDepthRows(const std::vector<float>& depth_m, const CameraIntrinsic
                         const CameraIntrinsics& K_target, const RigidTransform& X_TD,
                         int row_begin, int row_end, float* zbuffer);
 
+// Fills the resampling gaps that forward mapping leaves in a registered depth image (width x
+// height, NaN where no reading landed): where the surface is stretched from the depth camera to
+// the target, a target pixel between two of its samples can receive none. A pixel without depth
+// whose two neighbours along its row, or along its column, both hold depth within
+// kRegistrationGapTolerance of each other (relative to the nearer) takes the nearer of them.
+// Gaps at depth edges (neighbours a jump apart) and gaps without readings on both sides in a row
+// or a column stay empty, so shadows, holes and the image's margins are kept. Reads the input as
+// it was before any fill (the result does not depend on the order).
+constexpr float kRegistrationGapTolerance = 0.02f;
+void FillRegistrationGaps(int width, int height, std::vector<float>* depth_m);
+
 }  // namespace cogrec

@@ -130,7 +130,8 @@ KinectRegistration ReadKinectRegistration(const std::filesystem::path& file) {
   }
   const std::string where = file.string() + ": ";
   CheckKeys(j, {"format", "depth_intrinsics", "rgb_intrinsics", "X_CD", "disparity_offset",
-                "disparity_subpixels", "baseline_m", "min_range_m", "max_range_m", "source"},
+                "disparity_subpixels", "baseline_m", "min_range_m", "max_range_m", "fill_gaps",
+                "source"},
             where);
   if (Get<std::string>(j, "format", where) != kFormat) {
     throw InputError(where + "format: must be \"" + kFormat + "\"");
@@ -148,6 +149,8 @@ KinectRegistration ReadKinectRegistration(const std::filesystem::path& file) {
   r.baseline_m = Get<double>(j, "baseline_m", where);
   r.min_range_m = Get<double>(j, "min_range_m", where);
   r.max_range_m = Get<double>(j, "max_range_m", where);
+  // Optional: files written before it was a key fill gaps, as the device does.
+  if (j.contains("fill_gaps")) r.fill_gaps = Get<bool>(j, "fill_gaps", where);
   std::string error;
   if (!r.IsValid(&error)) throw InputError(where + error);
   return r;
@@ -167,7 +170,8 @@ void WriteKinectRegistration(const KinectRegistration& r, const std::filesystem:
                             {"disparity_subpixels", r.disparity_subpixels},
                             {"baseline_m", r.baseline_m},
                             {"min_range_m", r.min_range_m},
-                            {"max_range_m", r.max_range_m}};
+                            {"max_range_m", r.max_range_m},
+                            {"fill_gaps", r.fill_gaps}};
   std::ofstream out(file);
   out << j.dump(2) << "\n";
   out.close();
@@ -201,6 +205,7 @@ void RegisterDepthToRgb(const KinectRegistration& registration, const std::vecto
   for (float& z : *registered_m) {
     if (z == kFar) z = kNaN;
   }
+  if (registration.fill_gaps) FillRegistrationGaps(Kc.width, Kc.height, registered_m);
 }
 
 }  // namespace cogrec::hw

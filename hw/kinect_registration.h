@@ -31,6 +31,10 @@ struct KinectRegistration {
   // Readings outside [min_range_m, max_range_m] are dropped [m].
   double min_range_m = kKinectMinRangeM;
   double max_range_m = kKinectMaxRangeM;
+  // Registered pixels that no depth sample landed on, between two readings of one surface, take
+  // the nearer one (FillRegistrationGaps, core/depth_registration.h): the device's own registered
+  // stream has no such gaps. A replay of `cogrec record` carries the bench's setting.
+  bool fill_gaps = true;
 
   // Error names the field and the rule ("baseline_m: must be positive").
   bool IsValid(std::string* error) const;

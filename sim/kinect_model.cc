@@ -393,6 +393,9 @@ void KinectModel::RegisterDepth(const std::vector<float>& depth_m, const RigidTr
   for (std::size_t i = 0; i < pixels; ++i) {
     if (out[i] == kFar) out[i] = kNaN;
   }
+  if (params_.registration_gap_fill) {
+    FillRegistrationGaps(params_.width, params_.height, registered_m);
+  }
 }
 
 void KinectModel::MakeRgb(const RenderImages& rgb_view, std::uint64_t seed,

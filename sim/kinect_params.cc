@@ -120,6 +120,7 @@ void ReadKinectParams(const YamlReader& reader, KinectParams* params) {
   p.lateral_noise_b_px = reader.Number("lateral_noise_b_px", p.lateral_noise_b_px);
   p.max_incidence_deg = reader.Number("max_incidence_deg", p.max_incidence_deg);
   p.shadow_fill_px = reader.Integer("shadow_fill_px", p.shadow_fill_px);
+  p.registration_gap_fill = reader.Bool("registration_gap_fill", p.registration_gap_fill);
 
   p.rgb_target_level = reader.Number("rgb_target_level", p.rgb_target_level);
   p.rgb_max_gain = reader.Number("rgb_max_gain", p.rgb_max_gain);

@@ -52,6 +52,11 @@ struct KinectParams {
   // Projector shadow fill (issue 16), off at 0: the surface on a shadow's far (left) side keeps
   // its reading this many pixels into the shadow, as the device's block matching carries it [px].
   int shadow_fill_px = 0;
+  // Registration gap fill (issue 16), off by default in the sim: a registered pixel that no depth
+  // sample landed on, between two readings of one surface, takes the nearer of them
+  // (FillRegistrationGaps, core/depth_registration.h), as the device's registered stream has no
+  // such gaps. The hardware backend's software registration always fills them.
+  bool registration_gap_fill = false;
   // RGB sensor: auto-exposure aims at this mean level (0..1) up to max_gain; shot noise grows with
   // signal, read noise with gain.
   double rgb_target_level = 0.45;

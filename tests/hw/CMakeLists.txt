@@ -11,6 +11,9 @@ target_compile_definitions(freenect_replay_test PRIVATE
   FREENECT_REPLAY_PROBE="$<TARGET_FILE:freenect_replay_probe>")
 add_dependencies(freenect_replay_test cogrec object_models freenect_replay_probe)
 
+cogrec_add_test(NAME kinect_registration_test SOURCES kinect_registration_test.cc
+  LIBS cogrec_hw_kinect)
+
 # A build without ROS 1, on every machine: the hw block reader, MakeHwBackend and the scenario
 # loader compiled from their sources without COGREC_HAVE_ROS (the libraries of this build may
 # have it), so that what a robot-less build says is tested where ROS is installed too.
