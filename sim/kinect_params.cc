@@ -91,8 +91,21 @@ bool KinectParams::IsValid(std::string* error) const {
   return true;
 }
 
+void KinectParams::ApplyMosdFittedProfile() {
+  disparity_noise_px = 0.05;
+  disparity_noise_correlation_px = 1.2;
+  lateral_noise_a_px = 0.0;
+  lateral_noise_b_px = 0.0;
+  shadow_fill_px = 3;
+  registration_gap_fill = true;
+}
+
 void ReadKinectParams(const YamlReader& reader, KinectParams* params) {
   KinectParams& p = *params;
+  // First, so that the keys beside it override what it sets.
+  if (reader.Choice("profile", {"default", "mosd_fitted"}, "default") == "mosd_fitted") {
+    p.ApplyMosdFittedProfile();
+  }
   p.width = reader.Integer("width", p.width);
   p.height = reader.Integer("height", p.height);
   p.frame_rate_hz = reader.Number("frame_rate_hz", p.frame_rate_hz);

@@ -67,6 +67,13 @@ struct KinectParams {
   // Turns every sensor effect off: exact depth, no noise, no shadows, no range cut.
   bool ideal = false;
 
+  // The effects fitted to the real Kinect captures of mOSD (docs/kinect_model.md, "The simulated
+  // Kinect against the real one"), off by default until the models and the detection table are
+  // regenerated with them: correlated disparity noise 0.05 px over 1.2 px in place of the axial
+  // and lateral noise, the shadow fill of 3 px and the registration gap fill. A world asks for
+  // them with `kinect: {profile: mosd_fitted}`; keys given beside it override.
+  void ApplyMosdFittedProfile();
+
   double MinRangeM() const { return near_mode ? near_min_range_m : min_range_m; }
   double MaxRangeM() const { return near_mode ? near_max_range_m : max_range_m; }
 

@@ -209,18 +209,14 @@ TEST_F(SensorFidelity, KnownGapsOfIssue16) {
   if (!open.empty()) GTEST_SKIP() << "expected failures, the sim's known gaps:\n" << open;
 }
 
-// The correlated disparity noise and the shadow fill fitted to mOSD (docs/kinect_model.md),
-// default-off for now: with them and the lateral jitter off, the noise statistics come within
-// 20 % of the real ones. The shadow widths are printed, not held: fitted on the learn captures
+// The profile fitted to mOSD (KinectParams::ApplyMosdFittedProfile: correlated disparity noise,
+// the lateral jitter off, the shadow fill, the registration gap fill), default-off for now: with
+// it the noise statistics come within 20 % of the real ones. The shadow widths are printed, not held: fitted on the learn captures
 // they come within 15 % there and 21 % on the test captures, but 27 % short of all 53 pooled in
-// the 2-4 px bin (docs/kinect_model.md, "Shadow fill").
-TEST_F(SensorFidelity, FittedNoiseAndShadowFillMatchTheRealNoise) {
+// the 2-4 px bin, 28 % with the gap fill (docs/kinect_model.md, "Shadow fill").
+TEST_F(SensorFidelity, MosdFittedProfileMatchesTheRealNoise) {
   sim::WorldConfig world = World();
-  world.kinect.disparity_noise_px = 0.05;
-  world.kinect.disparity_noise_correlation_px = 1.2;
-  world.kinect.lateral_noise_a_px = 0.0;
-  world.kinect.lateral_noise_b_px = 0.0;
-  world.kinect.shadow_fill_px = 3;
+  world.kinect.ApplyMosdFittedProfile();
   const SensorStats fitted = MeasureRendered(world);
   const std::set<std::string> fitted_statistics = {"depth step", "plane residual",
                                                    "neighbour correlation", "correlation length"};

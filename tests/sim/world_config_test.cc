@@ -397,7 +397,7 @@ TEST_F(WorldConfigTest, KinectOverridesAreChecked) {
                       "disparity_offset, disparity_subpixels, frame_rate_hz, "
                       "height, ideal, lateral_noise_a_px, lateral_noise_b_px, max_incidence_deg, "
                       "max_range_m, min_range_m, near_max_range_m, near_min_range_m, near_mode, "
-                      "registration_gap_fill, rgb_focal_px, rgb_gamma, rgb_max_gain, rgb_read_noise, rgb_shot_noise, "
+                      "profile, registration_gap_fill, rgb_focal_px, rgb_gamma, rgb_max_gain, rgb_read_noise, rgb_shot_noise, "
                       "rgb_target_level, shadow_fill_px, width)");
   EXPECT_EQ(ErrorOf(with("{shadow_fill_px: 17}")),
             World() + ": kinect.shadow_fill_px: must be 0 to 16 pixels, got 17");
