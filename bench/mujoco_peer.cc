@@ -19,7 +19,8 @@
 // BM_MujocoFrame/shadows: the same with MuJoCo's shadow map on (its default for a light that
 //   casts shadows), for reference.
 //
-// Flags: the benchmark library's, plus --world=FILE (default worlds/homemate_room.yaml) and
+// Flags: the benchmark library's, plus --world=FILE (default worlds/homemate_room.yaml),
+// --offsamples=N (the multisamples of MuJoCo's offscreen buffer; default 4, MuJoCo's own) and
 // --peer_image=FILE.png, which writes the peer's RGB and depth side by side.
 #include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
@@ -62,6 +63,23 @@ constexpr double kFarM = 20.0;
 
 std::string g_world_path = COGREC_SOURCE_DIR "/worlds/homemate_room.yaml";
 std::string g_image_path;
+int g_offsamples = 4;  // MuJoCo's default
+
+// `text` as an XML attribute value between single quotes.
+std::string Attr(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '\'': out += "&apos;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 // "x y z" and "w x y z" as MJCF writes them.
 std::string Vec(const Eigen::Vector3d& v) {
@@ -84,7 +102,11 @@ std::string TextureOf(const std::string& obj_path) {
   std::ifstream mtl(fs::path(obj).replace_extension(".mtl"));
   std::string line;
   while (std::getline(mtl, line)) {
-    if (line.rfind("map_Kd ", 0) == 0) return (obj.parent_path() / line.substr(7)).string();
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // The last word is the file (options such as -s may come before it).
+    if (line.rfind("map_Kd ", 0) == 0) {
+      return (obj.parent_path() / line.substr(line.find_last_of(' ') + 1)).string();
+    }
   }
   return "";
 }
@@ -98,6 +120,9 @@ std::string RoomMjcf(const WorldConfig& world, const Catalogue& catalogue,
   x << "<mujoco model='cogrec room'>\n"
     << "  <visual>\n"
     << "    <global offwidth='" << kWidth << "' offheight='" << kHeight << "'/>\n"
+    // MuJoCo multisamples its offscreen buffer 4 times unless told otherwise (--offsamples=0:
+    // not antialiased, like the ideal views cogrec's Kinect model starts from).
+    << "    <quality offsamples='" << g_offsamples << "'/>\n"
     << "    <map znear='" << kNearM << "' zfar='" << kFarM << "'/>\n"
     << "    <headlight ambient='" << world.ambient << ' ' << world.ambient << ' ' << world.ambient
     << "' diffuse='0 0 0' specular='0 0 0'/>\n"
@@ -110,14 +135,15 @@ std::string RoomMjcf(const WorldConfig& world, const Catalogue& catalogue,
     if (written[object.model]) continue;
     written[object.model] = true;
     const std::string mesh = catalogue.Get(object.model, world.file).mesh_path;
-    x << "    <mesh name='" << object.model << "' file='" << mesh << "'/>\n";
+    const std::string name = Attr(object.model);
+    x << "    <mesh name='" << name << "' file='" << Attr(mesh) << "'/>\n";
     const std::string texture = TextureOf(mesh);
     if (!texture.empty()) {
-      x << "    <texture name='" << object.model << "' type='2d' file='" << texture << "'/>\n"
-        << "    <material name='" << object.model << "' texture='" << object.model
+      x << "    <texture name='" << name << "' type='2d' file='" << Attr(texture) << "'/>\n"
+        << "    <material name='" << name << "' texture='" << name
         << "' specular='0' shininess='0'/>\n";
     } else {
-      x << "    <material name='" << object.model << "' specular='0' shininess='0'/>\n";
+      x << "    <material name='" << name << "' specular='0' shininess='0'/>\n";
     }
   }
   x << "  </asset>\n  <worldbody>\n";
@@ -133,8 +159,8 @@ std::string RoomMjcf(const WorldConfig& world, const Catalogue& catalogue,
       << box.rgb[0] << ' ' << box.rgb[1] << ' ' << box.rgb[2] << " 1'/>\n";
   }
   for (const SettledObject& object : objects) {
-    x << "    <geom type='mesh' mesh='" << object.model << "' material='" << object.model
-      << "' pos='" << Vec(object.X_WO.translation()) << "' quat='" << Quat(object.X_WO.linear())
+    x << "    <geom type='mesh' mesh='" << Attr(object.model) << "' material='"
+      << Attr(object.model) << "' pos='" << Vec(object.X_WO.translation()) << "' quat='" << Quat(object.X_WO.linear())
       << "'/>\n";
   }
   const Eigen::Matrix3d R = X_WC.linear();
@@ -204,7 +230,8 @@ class MujocoRoom {
                         ? model_->mesh_facenum[model_->geom_dataid[g]]
                         : 12;  // a box
     }
-    renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const GLubyte* renderer = glGetString(GL_RENDERER);
+    renderer_ = renderer != nullptr ? reinterpret_cast<const char*>(renderer) : "unknown";
   }
   ~MujocoRoom() {
     mjr_freeContext(&render_);
@@ -273,6 +300,7 @@ void BM_MujocoFrame(benchmark::State& state, bool shadows) {
   state.counters["geoms"] = room->geoms_drawn();
   state.counters["triangles"] = static_cast<double>(room->triangles());
   state.counters["depth_hit"] = static_cast<double>(hit) / static_cast<double>(depth.size());
+  state.counters["offsamples"] = g_offsamples;
   state.SetLabel("MuJoCo " + std::string(mj_versionString()) + ", osmesa: " + room->renderer());
 }
 
@@ -314,6 +342,17 @@ int main(int argc, char** argv) {
       cogrec::sim::g_world_path = arg.substr(8);
     } else if (arg.rfind("--peer_image=", 0) == 0) {
       cogrec::sim::g_image_path = arg.substr(13);
+    } else if (arg.rfind("--offsamples=", 0) == 0) {
+      try {
+        cogrec::sim::g_offsamples = std::stoi(arg.substr(13));
+      } catch (const std::exception&) {
+        cogrec::sim::g_offsamples = -1;
+      }
+      if (cogrec::sim::g_offsamples < 0 || cogrec::sim::g_offsamples > 16) {
+        std::fprintf(stderr, "cogrec_mujoco_peer: --offsamples: must be 0 to 16, got %s\n",
+                     arg.substr(13).c_str());
+        return 2;
+      }
     } else {
       rest.push_back(argv[i]);
     }

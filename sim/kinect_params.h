@@ -12,6 +12,9 @@ namespace cogrec::sim {
 
 // Every constant of the simulated Kinect v1. Defaults follow the device; `kinect:` in a world file
 // overrides any of them (see docs/kinect_model.md).
+// A new field needs its key in ReadKinectParams, its line in the world writer (sim/world_writer.cc,
+// which a study's trials read their worlds back through) and in
+// WorldConfigTest.KinectProfileAndEveryKinectFieldWrittenBack.
 struct KinectParams {
   int width = 640;
   int height = 480;
@@ -55,7 +58,8 @@ struct KinectParams {
   // Registration gap fill (issue 16), off by default in the sim: a registered pixel that no depth
   // sample landed on, between two readings of one surface, takes the nearer of them
   // (FillRegistrationGaps, core/depth_registration.h), as the device's registered stream has no
-  // such gaps. The hardware backend's software registration always fills them.
+  // such gaps. On the robot, a live device's registration fills them; a replay follows its
+  // registration file's fill_gaps (hw/kinect_registration.h).
   bool registration_gap_fill = false;
   // RGB sensor: auto-exposure aims at this mean level (0..1) up to max_gain; shot noise grows with
   // signal, read noise with gain.

@@ -125,9 +125,13 @@ void Kinect(YAML::Emitter& out, const KinectParams& k) {
   value("axial_noise_b", k.axial_noise_b);
   value("axial_noise_c_m", k.axial_noise_c_m);
   value("axial_noise_grazing", k.axial_noise_grazing);
+  value("disparity_noise_px", k.disparity_noise_px);
+  value("disparity_noise_correlation_px", k.disparity_noise_correlation_px);
   value("lateral_noise_a_px", k.lateral_noise_a_px);
   value("lateral_noise_b_px", k.lateral_noise_b_px);
   value("max_incidence_deg", k.max_incidence_deg);
+  value("shadow_fill_px", k.shadow_fill_px);
+  value("registration_gap_fill", k.registration_gap_fill);
   value("rgb_target_level", k.rgb_target_level);
   value("rgb_max_gain", k.rgb_max_gain);
   value("rgb_shot_noise", k.rgb_shot_noise);

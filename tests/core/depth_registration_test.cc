@@ -17,11 +17,15 @@ float& At(std::vector<float>& image, int u, int v) { return image[v * kW + u]; }
 TEST(FillRegistrationGaps, AOnePixelGapOnASurfaceTakesTheNearerNeighbour) {
   std::vector<float> image = Plane(1.0f);
   At(image, 2, 1) = 1.01f;
-  At(image, 3, 1) = NAN;  // left 1.01, right 1.00: 1 % apart
-  At(image, 5, 3) = NAN;  // a column gap only: the row neighbours are both readings too
+  At(image, 3, 1) = NAN;  // left 1.01, right 1.00: 1 % apart, the right one nearer
+  At(image, 6, 3) = 0.995f;
+  At(image, 5, 3) = NAN;  // left 1.00, right 0.995: the left one farther
+  At(image, 1, 4) = 0.99f;
+  At(image, 2, 4) = NAN;  // left 0.99, right 1.00: the left one nearer
   FillRegistrationGaps(kW, kH, &image);
   EXPECT_FLOAT_EQ(At(image, 3, 1), 1.0f);
-  EXPECT_FLOAT_EQ(At(image, 5, 3), 1.0f);
+  EXPECT_FLOAT_EQ(At(image, 5, 3), 0.995f);
+  EXPECT_FLOAT_EQ(At(image, 2, 4), 0.99f);
 }
 
 TEST(FillRegistrationGaps, GapsAtDepthEdgesShadowsAndTheBorderStay) {
@@ -43,20 +47,17 @@ TEST(FillRegistrationGaps, GapsAtDepthEdgesShadowsAndTheBorderStay) {
 }
 
 TEST(FillRegistrationGaps, FillsReadTheImageAsItWas) {
-  // Two gaps side by side: each has a gap for a row neighbour, so neither is filled from the row,
-  // whichever is visited first; the rows above and below bridge each of them.
+  // Two gaps side by side, (3, 2) and (4, 2). The left one is bridged by its column (1.005 above,
+  // 1.0 below); the right one has a gap for its left neighbour and a jump in its column (1.5
+  // above), so it stays empty. A fill that read its own output would have bridged it by its row
+  // from the left one's new value.
   std::vector<float> image = Plane(1.0f);
   At(image, 3, 2) = At(image, 4, 2) = NAN;
   At(image, 3, 1) = 1.005f;
+  At(image, 4, 1) = 1.5f;
   FillRegistrationGaps(kW, kH, &image);
-  EXPECT_FLOAT_EQ(At(image, 3, 2), 1.0f);  // from the column: 1.005 above, 1.0 below
-  EXPECT_FLOAT_EQ(At(image, 4, 2), 1.0f);
-  std::vector<float> edge = Plane(1.0f);
-  for (int u = 0; u < kW; ++u) At(edge, u, 1) = 1.5f;  // the row above a jump away
-  At(edge, 3, 2) = At(edge, 4, 2) = NAN;
-  FillRegistrationGaps(kW, kH, &edge);
-  EXPECT_TRUE(std::isnan(At(edge, 3, 2)));
-  EXPECT_TRUE(std::isnan(At(edge, 4, 2)));
+  EXPECT_FLOAT_EQ(At(image, 3, 2), 1.0f);
+  EXPECT_TRUE(std::isnan(At(image, 4, 2)));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ target_compile_definitions(freenect_replay_test PRIVATE
 add_dependencies(freenect_replay_test cogrec object_models freenect_replay_probe)
 
 cogrec_add_test(NAME kinect_registration_test SOURCES kinect_registration_test.cc
-  LIBS cogrec_hw_kinect)
+  LIBS cogrec_hw_kinect nlohmann_json::nlohmann_json)
 
 # A build without ROS 1, on every machine: the hw block reader, MakeHwBackend and the scenario
 # loader compiled from their sources without COGREC_HAVE_ROS (the libraries of this build may

@@ -1,13 +1,17 @@
 // The registration file's gap-fill key, and the registration with and without the fill.
 #include "hw/kinect_registration.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/input_error.h"
 
@@ -20,14 +24,13 @@ class KinectRegistrationTest : public ::testing::Test {
  protected:
   void TearDown() override { fs::remove(file_); }
 
-  // The written file with `edit` applied to its text (a search and its replacement).
-  KinectRegistration ReadEdited(const std::string& from, const std::string& to) {
-    std::ifstream in(file_);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << text;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    std::ofstream(file_) << text;
+  // The written file with `edit` applied to its JSON, read back.
+  template <typename Edit>
+  KinectRegistration ReadEdited(const Edit& edit) {
+    nlohmann::json j;
+    std::ifstream(file_) >> j;
+    edit(j);
+    std::ofstream(file_) << j.dump(2);
     return ReadKinectRegistration(file_);
   }
 
@@ -42,10 +45,10 @@ TEST_F(KinectRegistrationTest, FillGapsIsWrittenReadAndDefaultsToTheDevicesBehav
   WriteKinectRegistration(r, file_);
   EXPECT_FALSE(ReadKinectRegistration(file_).fill_gaps);
   // A file from before the key: the device's behaviour.
-  EXPECT_TRUE(ReadEdited(",\n  \"fill_gaps\": false", "").fill_gaps);
+  EXPECT_TRUE(ReadEdited([](nlohmann::json& j) { j.erase("fill_gaps"); }).fill_gaps);
   WriteKinectRegistration(r, file_);
   try {
-    ReadEdited("\"fill_gaps\": false", "\"fill_gaps\": \"no\"");
+    ReadEdited([](nlohmann::json& j) { j["fill_gaps"] = "no"; });
     FAIL() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), file_.string() + ": fill_gaps: wrong type, got \"no\"");
@@ -76,7 +79,7 @@ TEST_F(KinectRegistrationTest, TheFillClosesTheReprojectionsGapsOnASlantedSurfac
     std::vector<float> registered;
     RegisterDepthToRgb(r, depth, &registered);
     int count = 0;
-    // RGB columns 100 to 350 see the surface from 0.3 to 1.6 m deep in every row.
+    // RGB columns 100 to 350 see the surface from about 0.3 to 1.3 m deep in every row.
     for (int v = 40; v < r.rgb.height - 40; ++v) {
       for (int u = 100; u < 350; ++u) {
         count += std::isnan(registered[static_cast<std::size_t>(v) * r.rgb.width + u]);

@@ -173,35 +173,42 @@ TEST_F(KinectModelTest, ProjectorShadowLiesOnTheProjectorsFarSideWithTheFormulas
 }
 
 TEST_F(KinectModelTest, ShadowFillCarriesTheBackgroundIntoTheShadow) {
-  // The rig above without lateral jitter: with shadow_fill_px 3 the band left of the board is 3 px
-  // narrower in every row, and the filled pixels read the wall behind, not the board.
-  const double z_fg = 1.0, z_bg = 2.0;
-  testing::SetUpRig(&renderer_, {BoxInView{{0, 0, z_bg + 0.005}, {20, 20, 0.01}},
-                                 BoxInView{{0, 0, z_fg}, {0.3, 0.3, 0.01}}});
-  testing::RenderDepthAndProjector(&renderer_, kinect_, &depth_view_, &projector_view_);
-  KinectParams params;
-  params.lateral_noise_a_px = 0.0;
-  params.lateral_noise_b_px = 0.0;
-  MakeDepth(KinectModel(params));
-  const std::vector<float> unfilled = depth_m_;
-  params.shadow_fill_px = 3;
-  MakeDepth(KinectModel(params));
-  for (int v = 240 - 60; v < 240 + 60; v += 2) {
-    const std::size_t row = static_cast<std::size_t>(v) * 640;
-    int left_edge = 0;
-    while (left_edge < 640 && !(depth_view_.depth_m[row + left_edge] < 1.5f)) ++left_edge;
-    ASSERT_LT(left_edge, 640);
-    auto band = [&](const std::vector<float>& depth) {
-      int width = 0;
-      for (int u = left_edge - 1; u >= 0 && !std::isfinite(depth[row + u]); --u) ++width;
-      return width;
-    };
-    const int before = band(unfilled);
-    ASSERT_GT(before, 10) << "row " << v;
-    EXPECT_EQ(band(depth_m_), before - 3) << "row " << v;
-    const int first_filled = left_edge - before;
-    for (int u = first_filled; u < first_filled + 3; ++u) {
-      EXPECT_NEAR(depth_m_[row + u], z_bg, 0.03) << "row " << v << ", column " << u;
+  // The rig above without lateral jitter, with the wall 2 m away (a 22 px shadow) and 1.15 m away
+  // (a 5 to 6 px one): with shadow_fill_px 3 each row's band left of the board loses
+  // min(3, half its width) pixels, and the filled pixels read the wall behind, not the board.
+  for (const double z_bg : {2.0, 1.15}) {
+    SCOPED_TRACE("wall at " + std::to_string(z_bg) + " m");
+    const double z_fg = 1.0;
+    testing::SetUpRig(&renderer_, {BoxInView{{0, 0, z_bg + 0.005}, {20, 20, 0.01}},
+                                   BoxInView{{0, 0, z_fg}, {0.3, 0.3, 0.01}}});
+    testing::RenderDepthAndProjector(&renderer_, kinect_, &depth_view_, &projector_view_);
+    KinectParams params;
+    params.lateral_noise_a_px = 0.0;
+    params.lateral_noise_b_px = 0.0;
+    MakeDepth(KinectModel(params));
+    const std::vector<float> unfilled = depth_m_;
+    params.shadow_fill_px = 3;
+    MakeDepth(KinectModel(params));
+    for (int v = 240 - 60; v < 240 + 60; v += 2) {
+      const std::size_t row = static_cast<std::size_t>(v) * 640;
+      int left_edge = 0;
+      while (left_edge < 640 && !(depth_view_.depth_m[row + left_edge] < z_fg + 0.05)) {
+        ++left_edge;
+      }
+      ASSERT_LT(left_edge, 640);
+      auto band = [&](const std::vector<float>& depth) {
+        int width = 0;
+        for (int u = left_edge - 1; u >= 0 && !std::isfinite(depth[row + u]); --u) ++width;
+        return width;
+      };
+      const int before = band(unfilled);
+      ASSERT_GT(before, 3) << "row " << v;
+      const int filled = std::min(3, before / 2);
+      EXPECT_EQ(band(depth_m_), before - filled) << "row " << v;
+      const int first_filled = left_edge - before;
+      for (int u = first_filled; u < first_filled + filled; ++u) {
+        EXPECT_NEAR(depth_m_[row + u], z_bg, 0.03) << "row " << v << ", column " << u;
+      }
     }
   }
 }

@@ -370,6 +370,56 @@ TEST_F(WorldConfigTest, KinectOverrides) {
   EXPECT_EQ(world.kinect.MinRangeM(), 0.4);
 }
 
+// The fitted profile, and a key beside it that overrides it; written back (as a study writes each
+// drawn world for its trials), every Kinect field reads the same.
+TEST_F(WorldConfigTest, KinectProfileAndEveryKinectFieldWrittenBack) {
+  const WorldConfig world = LoadWorldConfig(WriteWorld(
+      std::string(kWorld) + "kinect: {profile: mosd_fitted, shadow_fill_px: 2, rgb_gamma: 2.0}\n"));
+  const KinectParams& k = world.kinect;
+  EXPECT_EQ(k.disparity_noise_px, 0.05);
+  EXPECT_EQ(k.disparity_noise_correlation_px, 1.2);
+  EXPECT_EQ(k.lateral_noise_a_px, 0.0);
+  EXPECT_EQ(k.lateral_noise_b_px, 0.0);
+  EXPECT_TRUE(k.registration_gap_fill);
+  EXPECT_EQ(k.shadow_fill_px, 2);
+  EXPECT_EQ(k.rgb_gamma, 2.0);
+  const std::string copy = (dir_ / "worlds/copy.yaml").string();
+  WriteWorldFile(world, copy);
+  const KinectParams again = LoadWorldConfig(copy).kinect;
+#define COGREC_EXPECT_SAME_FIELD(field) EXPECT_EQ(again.field, k.field) << #field
+  COGREC_EXPECT_SAME_FIELD(width);
+  COGREC_EXPECT_SAME_FIELD(height);
+  COGREC_EXPECT_SAME_FIELD(frame_rate_hz);
+  COGREC_EXPECT_SAME_FIELD(depth_focal_px);
+  COGREC_EXPECT_SAME_FIELD(rgb_focal_px);
+  COGREC_EXPECT_SAME_FIELD(near_mode);
+  COGREC_EXPECT_SAME_FIELD(min_range_m);
+  COGREC_EXPECT_SAME_FIELD(max_range_m);
+  COGREC_EXPECT_SAME_FIELD(near_min_range_m);
+  COGREC_EXPECT_SAME_FIELD(near_max_range_m);
+  COGREC_EXPECT_SAME_FIELD(baseline_m);
+  COGREC_EXPECT_SAME_FIELD(disparity_subpixels);
+  COGREC_EXPECT_SAME_FIELD(disparity_offset);
+  COGREC_EXPECT_SAME_FIELD(axial_noise_a_m);
+  COGREC_EXPECT_SAME_FIELD(axial_noise_b);
+  COGREC_EXPECT_SAME_FIELD(axial_noise_c_m);
+  COGREC_EXPECT_SAME_FIELD(axial_noise_grazing);
+  COGREC_EXPECT_SAME_FIELD(disparity_noise_px);
+  COGREC_EXPECT_SAME_FIELD(disparity_noise_correlation_px);
+  COGREC_EXPECT_SAME_FIELD(lateral_noise_a_px);
+  COGREC_EXPECT_SAME_FIELD(lateral_noise_b_px);
+  COGREC_EXPECT_SAME_FIELD(max_incidence_deg);
+  COGREC_EXPECT_SAME_FIELD(shadow_fill_px);
+  COGREC_EXPECT_SAME_FIELD(registration_gap_fill);
+  COGREC_EXPECT_SAME_FIELD(rgb_target_level);
+  COGREC_EXPECT_SAME_FIELD(rgb_max_gain);
+  COGREC_EXPECT_SAME_FIELD(rgb_shot_noise);
+  COGREC_EXPECT_SAME_FIELD(rgb_read_noise);
+  COGREC_EXPECT_SAME_FIELD(rgb_gamma);
+  COGREC_EXPECT_SAME_FIELD(ideal);
+#undef COGREC_EXPECT_SAME_FIELD
+}
+
 TEST_F(WorldConfigTest, KinectOverridesAreChecked) {
   const auto with = [](const std::string& kinect) {
     return std::string(kWorld) + "kinect: " + kinect + "\n";
