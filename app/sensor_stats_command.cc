@@ -124,8 +124,10 @@ void PrintTable(const std::vector<NamedSet>& sets) {
       {"border without depth, right [px]", &Border::right_px},
       {"border without depth, top [px]", &Border::top_px},
       {"border without depth, bottom [px]", &Border::bottom_px}};
-  for (const auto& [label, side] : sides) {
-    PrintRow(label, column([&](const auto& st) { return st.border.*side; }), "%.0f");
+  for (const auto& entry : sides) {
+    // A named member pointer, not a structured binding: clang 14 cannot capture those.
+    const double Border::*side = entry.second;
+    PrintRow(entry.first, column([&](const auto& st) { return st.border.*side; }), "%.0f");
   }
 }
 
