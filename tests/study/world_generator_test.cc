@@ -1,9 +1,12 @@
 // The world generator of studies (issue 13): drawn worlds are valid world files, settle on the
 // bench, follow the distribution and are reproducible from their seed.
+#include <unistd.h>
+
 #include <filesystem>
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -19,18 +22,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A file of this process's own: ctest runs each test as its own process, two at a time.
+fs::path TempFile(const std::string& name) {
+  return fs::temp_directory_path() / ("cogrec_" + std::to_string(::getpid()) + "_" + name);
+}
+
 WorldDistribution Distribution(const std::string& yaml) {
-  const fs::path file = fs::temp_directory_path() / "cogrec_distribution.yaml";
+  const fs::path file = TempFile("distribution.yaml");
   std::ofstream(file) << "base: " << COGREC_SOURCE_DIR << "/worlds/homemate_room.yaml\n" << yaml;
-  return ReadWorldDistribution(YamlReader::LoadFile(file.string()), WorldDistribution{});
+  const YamlReader reader = YamlReader::LoadFile(file.string());
+  fs::remove(file);
+  return ReadWorldDistribution(reader, WorldDistribution{});
 }
 
 std::string WorldText(const sim::WorldConfig& world) {
-  const fs::path file = fs::temp_directory_path() / "cogrec_generated_world.yaml";
+  const fs::path file = TempFile("generated_world.yaml");
   sim::WriteWorldFile(world, file.string());
-  std::ifstream in(file);
   std::stringstream text;
-  text << in.rdbuf();
+  text << std::ifstream(file).rdbuf();
+  fs::remove(file);
   return text.str();
 }
 
@@ -93,7 +103,7 @@ TEST(WorldGenerator, WrittenWorldsLoadBackAndSettle) {
   const int worlds = 8;
   for (std::uint32_t seed = 100; seed < 100 + worlds; ++seed) {
     const GeneratedWorld drawn = generator.Make(seed);
-    const fs::path file = fs::temp_directory_path() / "cogrec_settle_world.yaml";
+    const fs::path file = TempFile("settle_world.yaml");
     sim::WriteWorldFile(drawn.world, file.string());
     const sim::WorldConfig loaded = sim::LoadWorldConfig(file.string());
     ASSERT_EQ(loaded.objects.size(), drawn.world.objects.size());
@@ -108,6 +118,7 @@ TEST(WorldGenerator, WrittenWorldsLoadBackAndSettle) {
     const std::string text = WorldText(loaded);
     sim::WriteWorldFile(loaded, file.string());
     EXPECT_EQ(WorldText(sim::LoadWorldConfig(file.string())), text) << "seed " << seed;
+    fs::remove(file);
     try {
       sim::TestBench bench(loaded, sim::TestBenchOptions{});
       EXPECT_EQ(bench.physics().objects().size(), loaded.objects.size());
@@ -128,9 +139,10 @@ TEST(WorldGenerator, StackedClutterStandsOnItsSupports) {
   for (std::uint32_t seed = 200; seed < 206; ++seed) {
     for (int attempt = 0; attempt < 5; ++attempt) {
       const GeneratedWorld drawn = generator.Make(seed, attempt);
-      const fs::path file = fs::temp_directory_path() / "cogrec_stacked_world.yaml";
+      const fs::path file = TempFile("stacked_world.yaml");
       sim::WriteWorldFile(drawn.world, file.string());
       const sim::WorldConfig loaded = sim::LoadWorldConfig(file.string());
+      fs::remove(file);
       std::unique_ptr<sim::TestBench> bench;
       try {
         bench = std::make_unique<sim::TestBench>(loaded, sim::TestBenchOptions{});
